@@ -1,0 +1,107 @@
+//! The [`Profile`] trait every time law implements, and the [`State`] it returns.
+
+/// Position and its first three time derivatives of one coordinate at one instant.
+///
+/// Units follow the coordinate: for a joint angle, rad, rad/s, rad/s², rad/s³.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct State {
+    /// q(t).
+    pub position: f64,
+    /// dq/dt.
+    pub velocity: f64,
+    /// d²q/dt².
+    pub acceleration: f64,
+    /// d³q/dt³.
+    pub jerk: f64,
+}
+
+/// A time law q(t) of one coordinate between a start time t0 and an end time tf.
+///
+/// # Outside [t0, tf]
+/// A profile **holds its end state**: for t < t0 it returns exactly the state at t0, for t > tf
+/// exactly the state at tf (position, velocity, acceleration and jerk alike). For the
+/// rest-to-rest laws this is rest; for a law that ends moving it is the end velocity, which is
+/// what a caller joining the next segment needs. A NaN time gives NaN values.
+///
+/// # Example
+/// ```
+/// use knotpath_profiles::{Polynomial, Profile};
+/// let q = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0)?;
+/// assert_eq!(q.position(0.5), 0.5);
+/// assert_eq!(q.position(7.0), 1.0); // held after tf
+/// # Ok::<(), knotpath_profiles::ProfileError>(())
+/// ```
+pub trait Profile {
+    /// The start time t0.
+    fn start_time(&self) -> f64;
+
+    /// The end time tf (never before t0).
+    fn end_time(&self) -> f64;
+
+    /// tf − t0.
+    fn duration(&self) -> f64 {
+        self.end_time() - self.start_time()
+    }
+
+    /// Position, velocity, acceleration and jerk at `t` (the end state outside [t0, tf]).
+    fn state(&self, t: f64) -> State;
+
+    /// q(t).
+    fn position(&self, t: f64) -> f64 {
+        self.state(t).position
+    }
+
+    /// dq/dt at `t`.
+    fn velocity(&self, t: f64) -> f64 {
+        self.state(t).velocity
+    }
+
+    /// d²q/dt² at `t`.
+    fn acceleration(&self, t: f64) -> f64 {
+        self.state(t).acceleration
+    }
+
+    /// d³q/dt³ at `t`.
+    fn jerk(&self, t: f64) -> f64 {
+        self.state(t).jerk
+    }
+}
+
+impl<P: Profile + ?Sized> Profile for &P {
+    fn start_time(&self) -> f64 {
+        (**self).start_time()
+    }
+    fn end_time(&self) -> f64 {
+        (**self).end_time()
+    }
+    fn state(&self, t: f64) -> State {
+        (**self).state(t)
+    }
+    fn position(&self, t: f64) -> f64 {
+        (**self).position(t)
+    }
+}
+
+impl<P: Profile + ?Sized> Profile for Box<P> {
+    fn start_time(&self) -> f64 {
+        (**self).start_time()
+    }
+    fn end_time(&self) -> f64 {
+        (**self).end_time()
+    }
+    fn state(&self, t: f64) -> State {
+        (**self).state(t)
+    }
+    fn position(&self, t: f64) -> f64 {
+        (**self).position(t)
+    }
+}
+
+/// Time since `t0`, with `t` first clamped to `[t0, tf]` (the hold-the-end-state rule).
+///
+/// `t0 <= tf` holds for every profile this crate builds; a NaN `t` stays NaN.
+#[inline]
+pub(crate) fn local_time(t: f64, t0: f64, tf: f64) -> f64 {
+    // f64::clamp propagates NaN, unlike max/min, which would silently give t0.
+    t.clamp(t0, tf) - t0
+}
