@@ -2,7 +2,7 @@
 
 use std::f64::consts::TAU;
 
-use crate::error::{finite, interval};
+use crate::error::{endpoints, finite, interval};
 use crate::profile::local_time;
 use crate::{Profile, ProfileError, State};
 
@@ -57,8 +57,7 @@ impl Cycloid {
     /// # Errors
     /// [`ProfileError::EmptyInterval`], [`ProfileError::NonFinite`].
     pub fn rest_to_rest(t0: f64, tf: f64, q0: f64, qf: f64) -> Result<Self, ProfileError> {
-        let t = interval(t0, tf)?;
-        let (q0, qf) = (finite("q0", q0)?, finite("qf", qf)?);
+        let t = endpoints(t0, tf, q0, qf)?;
         let d = qf - q0;
         let (a1, a2, a3) = (d / t, d / TAU, TAU / t);
         Ok(Self {

@@ -178,6 +178,41 @@ pub(crate) fn interval(t0: f64, tf: f64) -> Result<f64, ProfileError> {
     }
 }
 
+/// Checks a motion's ends: a valid interval and finite start and end values. Returns the
+/// duration tf − t0.
+pub(crate) fn endpoints(t0: f64, tf: f64, q0: f64, qf: f64) -> Result<f64, ProfileError> {
+    let duration = interval(t0, tf)?;
+    finite("q0", q0)?;
+    finite("qf", qf)?;
+    Ok(duration)
+}
+
+/// Checks a set of samples (t_i, q_i): at least `needed` of them (`what` names the use), as
+/// many values as times, times finite and strictly increasing, values finite.
+pub(crate) fn samples(
+    what: &'static str,
+    times: &[f64],
+    values: &[f64],
+    needed: usize,
+) -> Result<(), ProfileError> {
+    if times.len() < needed {
+        return Err(ProfileError::TooFew {
+            what,
+            needed,
+            given: times.len(),
+        });
+    }
+    if values.len() != times.len() {
+        return Err(ProfileError::LengthMismatch {
+            what: "sample values",
+            expected: times.len(),
+            given: values.len(),
+        });
+    }
+    increasing(times)?;
+    all_finite("sample value", values)
+}
+
 /// Checks that times are finite and strictly increasing.
 pub(crate) fn increasing(times: &[f64]) -> Result<(), ProfileError> {
     all_finite("sample time", times)?;

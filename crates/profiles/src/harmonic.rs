@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::error::{finite, interval};
+use crate::error::{endpoints, finite, interval};
 use crate::profile::local_time;
 use crate::{Profile, ProfileError, State};
 
@@ -59,8 +59,7 @@ impl Harmonic {
     /// # Errors
     /// [`ProfileError::EmptyInterval`], [`ProfileError::NonFinite`].
     pub fn rest_to_rest(t0: f64, tf: f64, q0: f64, qf: f64) -> Result<Self, ProfileError> {
-        let t = interval(t0, tf)?;
-        let (q0, qf) = (finite("q0", q0)?, finite("qf", qf)?);
+        let t = endpoints(t0, tf, q0, qf)?;
         let w = PI / t;
         let b1 = -0.5 * (qf - q0);
         let (s, c) = (w * t0).sin_cos();

@@ -2,7 +2,7 @@
 //! polynomial shares. Building a polynomial from arbitrary conditions is in
 //! [`conditions`](crate::conditions).
 
-use crate::error::{finite, interval};
+use crate::error::{endpoints, finite, interval};
 use crate::profile::local_time;
 use crate::{Profile, ProfileError, State};
 
@@ -55,8 +55,8 @@ impl Polynomial {
     /// q = q0 + v0 τ + (3Δ − (2 v0 + vf) T) τ² / T² + (−2Δ + (v0 + vf) T) τ³ / T³.
     ///
     /// # Errors
-    /// [`ProfileError::NonFinite`] for a NaN or infinite argument, [`ProfileError::EmptyInterval`]
-    /// when `tf <= t0`.
+    /// [`ProfileError::NonFinite`] for a NaN or infinite argument, or when the coefficients
+    /// overflow (a duration of order 1e-100 s), [`ProfileError::EmptyInterval`] when `tf <= t0`.
     pub fn cubic(
         t0: f64,
         tf: f64,
@@ -65,12 +65,12 @@ impl Polynomial {
         v0: f64,
         vf: f64,
     ) -> Result<Self, ProfileError> {
-        let t = interval(t0, tf)?;
-        let (q0, qf) = (finite("q0", q0)?, finite("qf", qf)?);
+        let t = endpoints(t0, tf, q0, qf)?;
         let (v0, vf) = (finite("v0", v0)?, finite("vf", vf)?);
         let d = qf - q0;
         let c2 = (3.0 * d - (2.0 * v0 + vf) * t) / (t * t);
         let c3 = (-2.0 * d + (v0 + vf) * t) / (t * t * t);
+        finite_coefficients(&[c2, c3])?;
         Ok(Self::from_local_unchecked(t0, tf, &[q0, v0, c2, c3]))
     }
 
@@ -98,8 +98,7 @@ impl Polynomial {
         a0: f64,
         af: f64,
     ) -> Result<Self, ProfileError> {
-        let t = interval(t0, tf)?;
-        let (q0, qf) = (finite("q0", q0)?, finite("qf", qf)?);
+        let t = endpoints(t0, tf, q0, qf)?;
         let (v0, vf) = (finite("v0", v0)?, finite("vf", vf)?);
         let (a0, af) = (finite("a0", a0)?, finite("af", af)?);
         let d = qf - q0;
@@ -109,6 +108,7 @@ impl Polynomial {
         let c4 =
             (-30.0 * d + (14.0 * vf + 16.0 * v0) * t + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t3 * t);
         let c5 = (12.0 * d - 6.0 * (vf + v0) * t + (af - a0) * t2) / (2.0 * t3 * t2);
+        finite_coefficients(&[c3, c4, c5])?;
         Ok(Self::from_local_unchecked(
             t0,
             tf,
@@ -179,6 +179,15 @@ impl Polynomial {
     pub fn degree(&self) -> usize {
         self.len - 1
     }
+}
+
+/// Refuses coefficients that overflowed: a duration so short (or values so large) that powers
+/// of T leave the range of f64.
+fn finite_coefficients(c: &[f64]) -> Result<(), ProfileError> {
+    crate::error::all_finite(
+        "computed coefficient (duration too short for these values?)",
+        c,
+    )
 }
 
 /// Checks a coefficient or condition count against `min..=MAX_DEGREE + 1`.

@@ -1,6 +1,6 @@
 //! The trapezoidal velocity law: a linear segment with parabolic blends.
 
-use crate::error::{finite, interval, positive};
+use crate::error::{endpoints, finite, positive};
 use crate::profile::local_time;
 use crate::{Profile, ProfileError, State};
 
@@ -69,8 +69,7 @@ impl Trapezoidal {
         qf: f64,
         blend: f64,
     ) -> Result<Self, ProfileError> {
-        let t = interval(t0, tf)?;
-        let (q0, qf) = (finite("q0", q0)?, finite("qf", qf)?);
+        let t = endpoints(t0, tf, q0, qf)?;
         positive("blend time", blend)?;
         if blend > 0.5 * t {
             return Err(ProfileError::BlendTooLong {
@@ -96,8 +95,7 @@ impl Trapezoidal {
         qf: f64,
         limits: Limits,
     ) -> Result<Self, ProfileError> {
-        let t = interval(t0, tf)?;
-        let (q0, qf) = (finite("q0", q0)?, finite("qf", qf)?);
+        let t = endpoints(t0, tf, q0, qf)?;
         let limits = limits.checked()?;
         let d = (qf - q0).abs();
         if d == 0.0 {
@@ -143,6 +141,7 @@ impl Trapezoidal {
             let tb = (d / a).sqrt();
             (tb, 2.0 * tb)
         };
+        finite("time-optimal duration", t)?;
         Ok(Self::from_blend_unchecked(t0, t0 + t, q0, qf, blend))
     }
 

@@ -250,6 +250,11 @@ fn bad_input_is_an_error_naming_the_value() {
             ..
         })
     ));
+    // T³ underflows: an error, not infinite coefficients.
+    assert!(matches!(
+        Polynomial::cubic(0.0, 1e-120, 0.0, 1.0, 0.0, 0.0),
+        Err(ProfileError::NonFinite { .. })
+    ));
     let message = Polynomial::cubic(2.0, 1.0, 0.0, 1.0, 0.0, 0.0)
         .unwrap_err()
         .to_string();

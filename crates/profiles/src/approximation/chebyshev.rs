@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 
-use crate::error::{all_finite, finite, increasing, interval};
+use crate::error::{all_finite, finite, interval, samples};
 use crate::linalg::solve_checked;
 use crate::profile::local_time;
 use crate::{Profile, ProfileError, State};
@@ -112,22 +112,12 @@ impl Chebyshev {
         values: &[f64],
         degree: usize,
     ) -> Result<Self, ProfileError> {
-        if times.len() < (degree + 1).max(2) {
-            return Err(ProfileError::TooFew {
-                what: "a Chebyshev fit (samples, at least degree + 1 and 2)",
-                needed: (degree + 1).max(2),
-                given: times.len(),
-            });
-        }
-        if values.len() != times.len() {
-            return Err(ProfileError::LengthMismatch {
-                what: "sample values",
-                expected: times.len(),
-                given: values.len(),
-            });
-        }
-        increasing(times)?;
-        all_finite("sample value", values)?;
+        samples(
+            "a Chebyshev fit (samples, at least degree + 1 and 2)",
+            times,
+            values,
+            (degree + 1).max(2),
+        )?;
         let (t0, tf) = (times[0], times[times.len() - 1]);
         let t = tf - t0;
         let mut basis = Mat::zeros(times.len(), degree + 1);

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::error::{all_finite, finite, increasing, interval};
+use crate::error::{all_finite, finite, interval, samples};
 use crate::profile::local_time;
 use crate::{Profile, ProfileError, State};
 
@@ -48,22 +48,7 @@ impl Lagrange {
     /// [`ProfileError::TooFew`] for fewer than two samples, [`ProfileError::LengthMismatch`],
     /// [`ProfileError::NonFinite`], [`ProfileError::UnorderedTimes`].
     pub fn from_samples(times: &[f64], values: &[f64]) -> Result<Self, ProfileError> {
-        if times.len() < 2 {
-            return Err(ProfileError::TooFew {
-                what: "Lagrange interpolation (samples)",
-                needed: 2,
-                given: times.len(),
-            });
-        }
-        if values.len() != times.len() {
-            return Err(ProfileError::LengthMismatch {
-                what: "sample values",
-                expected: times.len(),
-                given: values.len(),
-            });
-        }
-        increasing(times)?;
-        all_finite("sample value", values)?;
+        samples("Lagrange interpolation (samples)", times, values, 2)?;
         let t0 = times[0];
         let order = leja_order(times);
         let nodes: Vec<f64> = order.iter().map(|&i| times[i] - t0).collect();
