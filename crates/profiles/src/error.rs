@@ -34,8 +34,9 @@ pub enum ProfileError {
         value: f64,
     },
 
-    /// A polynomial cannot be built from this many conditions.
-    #[error("a polynomial needs between {min} and {max} conditions, got {given}")]
+    /// A polynomial cannot be built from this many conditions or coefficients (at most
+    /// [`MAX_DEGREE`](crate::MAX_DEGREE) + 1).
+    #[error("a polynomial takes between {min} and {max} conditions (or coefficients), got {given}")]
     ConditionCount {
         /// Conditions given.
         given: usize,

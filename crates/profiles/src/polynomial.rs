@@ -38,7 +38,8 @@ const SLOTS: usize = MAX_DEGREE + 1;
 pub struct Polynomial {
     /// Row m holds the coefficient of τ^m in q and its first three derivatives (τ = t − t0):
     /// [c_m, (m+1) c_{m+1}, (m+1)(m+2) c_{m+2}, (m+1)(m+2)(m+3) c_{m+3}]. Evaluation runs one
-    /// Horner recurrence over the rows, the four derivatives side by side in vector registers.
+    /// (second-order) Horner recurrence over the rows, the four derivatives side by side in
+    /// vector registers.
     rows: [[f64; 4]; SLOTS],
     /// Coefficients in t.
     absolute: [f64; SLOTS],
