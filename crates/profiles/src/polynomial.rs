@@ -10,8 +10,10 @@ use crate::{Profile, ProfileError, State};
 /// needs (position, velocity, acceleration and jerk at both ends: eight conditions).
 ///
 /// The coefficients and their derivative tables live inline, so a polynomial is `Copy`, never
-/// allocates, builds in about 40 ns and evaluates in about 5 ns; each further degree costs
-/// build time (measured: about 45 ns at degree 9, 70 ns at 15). For more points than eight use
+/// allocates, builds in about 40 ns and evaluates in about 5 ns (`cargo bench -p
+/// knotpath-profiles`); every slot is built and copied whatever the degree, so a larger limit
+/// costs every polynomial build time (the same bench with this constant at 9 gave 45 ns, at
+/// 15 gave 70 ns, on the project's 2-core machine). For more points than eight use
 /// [`Lagrange`](crate::Lagrange) or [`Chebyshev`](crate::Chebyshev), which have no such limit
 /// and are better conditioned than the monomial basis at high degree.
 pub const MAX_DEGREE: usize = 7;
