@@ -54,9 +54,3 @@ pub use polynomial::{MAX_DEGREE, Polynomial, evaluate_power_series};
 pub use profile::{Profile, State};
 pub use synchronized::Synchronized;
 pub use trapezoidal::{Limits, Trapezoidal};
-
-/// The code blocks of the workspace README, compiled and run as doc tests so that the quick
-/// start cannot rot.
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeDoctests;

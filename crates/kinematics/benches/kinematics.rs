@@ -1,0 +1,71 @@
+//! Criterion benches of the kinematics hot paths: PUMA 560 forward kinematics, the inverse in
+//! one configuration, and all eight solutions, for both models; the SIR-1 and 2R inverses.
+//!
+//! `cargo bench -p knotpath-kinematics`
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use knotpath_kinematics::{
+    Arm, Elbow, Planar2R, Puma560, Puma560Configuration, Puma560Dh, Sir1, Sir1Configuration,
+};
+use nalgebra::{Point2, Point3};
+
+const Q: [f64; 6] = [0.3, 0.9, -2.1, 0.4, 0.7, -0.2];
+
+fn puma_dh(c: &mut Criterion) {
+    let arm = Puma560Dh::classic();
+    let pose = arm.forward(&Q);
+    let config = arm.configuration(&Q);
+    let mut g = c.benchmark_group("puma560 dh");
+    g.bench_function("forward", |b| b.iter(|| arm.forward(black_box(&Q))));
+    g.bench_function("inverse, one configuration", |b| {
+        b.iter(|| arm.inverse(black_box(&pose), black_box(config)))
+    });
+    g.bench_function("inverse, all eight", |b| {
+        b.iter(|| arm.inverse_all(black_box(&pose)))
+    });
+    g.finish();
+}
+
+fn puma_thesis(c: &mut Criterion) {
+    let arm = Puma560::standard();
+    let q = [1.2, 0.4, 0.8, 0.4, 0.7, -0.2];
+    let pose = arm.forward(&q);
+    let config = Puma560Configuration::from_k(1, 1, 1).unwrap_or_default();
+    let config = if arm.inverse(&pose, config).is_ok() {
+        config
+    } else {
+        arm.configuration(&q)
+    };
+    let mut g = c.benchmark_group("puma560 thesis");
+    g.bench_function("forward", |b| b.iter(|| arm.forward(black_box(&q))));
+    g.bench_function("direct (vector and configuration)", |b| {
+        b.iter(|| arm.direct(black_box(&q)))
+    });
+    g.bench_function("inverse, one configuration", |b| {
+        b.iter(|| arm.inverse(black_box(&pose), black_box(config)))
+    });
+    g.bench_function("inverse, all eight", |b| {
+        b.iter(|| arm.inverse_all(black_box(&pose)))
+    });
+    g.finish();
+}
+
+fn small_arms(c: &mut Criterion) {
+    let sir1 = Sir1::paper();
+    let p = Point3::new(3.0, 0.5, -1.0);
+    let planar = Planar2R::new(0.25, 0.25).expect("valid lengths");
+    let t = Point2::new(0.3, 0.2);
+    let mut g = c.benchmark_group("small arms");
+    g.bench_function("sir1 inverse", |b| {
+        b.iter(|| sir1.inverse(black_box(&p), Sir1Configuration::default()))
+    });
+    g.bench_function("2r inverse", |b| {
+        b.iter(|| planar.inverse(black_box(&t), Elbow::Up))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, puma_dh, puma_thesis, small_arms);
+criterion_main!(benches);

@@ -1,0 +1,367 @@
+//! The interface every arm implements, its joint limits and the collection of inverse
+//! solutions.
+
+use std::f64::consts::{PI, TAU};
+use std::fmt::Debug;
+use std::ops::Deref;
+
+use crate::error::{KinematicsError, finite};
+
+/// Most inverse-kinematics solutions any arm of the crate has (the PUMA 560's eight).
+pub const MAX_SOLUTIONS: usize = 8;
+
+/// A robot arm: forward and inverse kinematics, its arm configurations and joint limits.
+///
+/// `Target` is what the arm's inverse kinematics can reach exactly: a full pose
+/// (`Isometry3`) for the six-joint PUMA, a tip position for the three-joint SIR-1 and the
+/// planar 2R. Joint angles are radians, lengths metres.
+pub trait Arm {
+    /// Number of joints.
+    const JOINTS: usize;
+    /// A joint vector, `[f64; JOINTS]`.
+    type Joints: Copy + Debug + Default + AsRef<[f64]> + AsMut<[f64]>;
+    /// What forward kinematics gives and inverse kinematics takes.
+    type Target;
+    /// The named branches of the inverse (shoulder, elbow, wrist).
+    type Configuration: Copy + Debug + Default + Eq;
+
+    /// Forward kinematics. Total on finite input; non-finite angles give a non-finite target
+    /// (use [`Arm::checked_forward`] to be told instead).
+    fn forward(&self, joints: &Self::Joints) -> Self::Target;
+
+    /// The joint vector reaching `target` in the given configuration, brought inside the joint
+    /// limits by multiples of 2π where possible.
+    ///
+    /// # Errors
+    /// Non-finite target, unreachable target, a singular target where the arm makes no
+    /// documented choice, or a solution outside the joint limits.
+    fn inverse(
+        &self,
+        target: &Self::Target,
+        configuration: Self::Configuration,
+    ) -> Result<Self::Joints, KinematicsError>;
+
+    /// Every solution of the inverse kinematics, one per configuration, each flagged for its
+    /// joint limits rather than dropped. Empty if the target is unreachable, singular or not
+    /// finite ([`Arm::inverse`] says why).
+    fn inverse_all(&self, target: &Self::Target) -> Solutions<Self::Joints, Self::Configuration>;
+
+    /// The configuration a joint vector is in.
+    fn configuration(&self, joints: &Self::Joints) -> Self::Configuration;
+
+    /// The joint limits, one per joint.
+    fn limits(&self) -> &[JointLimits];
+
+    /// Checks that every angle is finite and inside its limits.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`] or [`KinematicsError::OutOfLimits`] for the first
+    /// offending joint.
+    fn check_joints(&self, joints: &Self::Joints) -> Result<(), KinematicsError> {
+        for (joint, (&value, limits)) in joints.as_ref().iter().zip(self.limits()).enumerate() {
+            finite(JOINT_NAMES[joint.min(JOINT_NAMES.len() - 1)], value)?;
+            if !limits.contains(value) {
+                return Err(limits.violation(joint, value));
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Arm::forward`] after [`Arm::check_joints`].
+    ///
+    /// # Errors
+    /// As [`Arm::check_joints`].
+    fn checked_forward(&self, joints: &Self::Joints) -> Result<Self::Target, KinematicsError> {
+        self.check_joints(joints)?;
+        Ok(self.forward(joints))
+    }
+}
+
+/// Names of joint angles in error messages.
+pub(crate) const JOINT_NAMES: [&str; 6] = [
+    "joint angle 1",
+    "joint angle 2",
+    "joint angle 3",
+    "joint angle 4",
+    "joint angle 5",
+    "joint angle 6",
+];
+
+/// The closed range a revolute joint may move in, radians.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLimits {
+    /// Smallest angle allowed.
+    pub lower: f64,
+    /// Largest angle allowed.
+    pub upper: f64,
+}
+
+impl JointLimits {
+    /// One full turn, [−π, π]: what the crate uses for joints whose document states no limit.
+    pub const FULL_TURN: Self = Self {
+        lower: -PI,
+        upper: PI,
+    };
+
+    /// Limits in radians (not checked; arms check them when they take them).
+    #[must_use]
+    pub const fn new(lower: f64, upper: f64) -> Self {
+        Self { lower, upper }
+    }
+
+    /// Limits given in degrees, as robot data sheets print them.
+    #[must_use]
+    pub fn from_degrees(lower: f64, upper: f64) -> Self {
+        Self::new(lower.to_radians(), upper.to_radians())
+    }
+
+    /// Whether `angle` is inside (bounds included).
+    #[must_use]
+    pub fn contains(&self, angle: f64) -> bool {
+        self.lower <= angle && angle <= self.upper
+    }
+
+    /// `angle` itself if inside; otherwise the angle equal to it modulo 2π that is inside and
+    /// nearest to it; `None` if no such angle exists.
+    #[must_use]
+    pub fn bring_inside(&self, angle: f64) -> Option<f64> {
+        if self.contains(angle) {
+            return Some(angle);
+        }
+        let candidate = if angle < self.lower {
+            angle + TAU * ((self.lower - angle) / TAU).ceil()
+        } else {
+            angle - TAU * ((angle - self.upper) / TAU).ceil()
+        };
+        self.contains(candidate).then_some(candidate)
+    }
+
+    /// The error for `value` at `joint` violating these limits.
+    pub(crate) fn violation(&self, joint: usize, value: f64) -> KinematicsError {
+        KinematicsError::OutOfLimits {
+            joint,
+            value,
+            lower: self.lower,
+            upper: self.upper,
+        }
+    }
+}
+
+/// Checks a set of limits: finite (infinite bounds allowed) and ordered.
+pub(crate) fn check_limits(limits: &[JointLimits]) -> Result<(), KinematicsError> {
+    for (joint, l) in limits.iter().enumerate() {
+        if l.lower.is_nan() || l.upper.is_nan() || l.lower > l.upper {
+            return Err(KinematicsError::InvalidLimits {
+                joint,
+                lower: l.lower,
+                upper: l.upper,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Brings every angle of `joints` inside `limits` by multiples of 2π where possible; returns
+/// whether all of them are inside. Angles that cannot be brought inside are left as they are.
+pub(crate) fn fit_to_limits(joints: &mut [f64], limits: &[JointLimits]) -> bool {
+    let mut inside = true;
+    for (q, l) in joints.iter_mut().zip(limits) {
+        match l.bring_inside(*q) {
+            Some(fitted) => *q = fitted,
+            None => inside = false,
+        }
+    }
+    inside
+}
+
+/// Like [`fit_to_limits`], but the first angle that cannot be brought inside is an error.
+pub(crate) fn fit_or_fail(
+    joints: &mut [f64],
+    limits: &[JointLimits],
+) -> Result<(), KinematicsError> {
+    for (joint, (q, l)) in joints.iter_mut().zip(limits).enumerate() {
+        *q = l.bring_inside(*q).ok_or_else(|| l.violation(joint, *q))?;
+    }
+    Ok(())
+}
+
+/// The solutions of one inverse-kinematics call, on the stack: up to [`MAX_SOLUTIONS`] joint
+/// vectors, each with its configuration and whether it is inside the joint limits.
+///
+/// Dereferences to a slice of joint vectors, so `for q in &solutions`, `solutions.len()` and
+/// `solutions[i]` work as on a `Vec<[f64; N]>`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solutions<J, C> {
+    joints: [J; MAX_SOLUTIONS],
+    configurations: [C; MAX_SOLUTIONS],
+    within_limits: [bool; MAX_SOLUTIONS],
+    len: usize,
+}
+
+/// One solution with what is known about it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solution<J, C> {
+    /// The joint angles, radians.
+    pub joints: J,
+    /// The configuration they are in.
+    pub configuration: C,
+    /// Whether every angle is inside its joint limits.
+    pub within_limits: bool,
+}
+
+impl<J: Copy + Default, C: Copy + Default> Solutions<J, C> {
+    /// No solutions.
+    #[must_use]
+    pub fn empty() -> Self {
+        Self {
+            joints: [J::default(); MAX_SOLUTIONS],
+            configurations: [C::default(); MAX_SOLUTIONS],
+            within_limits: [false; MAX_SOLUTIONS],
+            len: 0,
+        }
+    }
+
+    /// Appends a solution; beyond [`MAX_SOLUTIONS`] it is dropped (no arm of the crate has more).
+    pub(crate) fn push(&mut self, joints: J, configuration: C, within_limits: bool) {
+        if self.len < MAX_SOLUTIONS {
+            self.joints[self.len] = joints;
+            self.configurations[self.len] = configuration;
+            self.within_limits[self.len] = within_limits;
+            self.len += 1;
+        }
+    }
+}
+
+impl<J: Copy, C: Copy + PartialEq> Solutions<J, C> {
+    /// Solution `index` with its configuration and limit flag.
+    #[must_use]
+    pub fn get_detailed(&self, index: usize) -> Option<Solution<J, C>> {
+        (index < self.len).then(|| Solution {
+            joints: self.joints[index],
+            configuration: self.configurations[index],
+            within_limits: self.within_limits[index],
+        })
+    }
+
+    /// Every solution with its configuration and limit flag.
+    pub fn detailed(&self) -> impl Iterator<Item = Solution<J, C>> + '_ {
+        (0..self.len).filter_map(|i| self.get_detailed(i))
+    }
+
+    /// The configurations, in the order of the solutions.
+    #[must_use]
+    pub fn configurations(&self) -> &[C] {
+        &self.configurations[..self.len]
+    }
+
+    /// For each solution, whether it is inside the joint limits.
+    #[must_use]
+    pub fn limit_flags(&self) -> &[bool] {
+        &self.within_limits[..self.len]
+    }
+
+    /// The solutions inside the joint limits.
+    pub fn within_limits(&self) -> impl Iterator<Item = &J> + '_ {
+        self.iter()
+            .zip(self.limit_flags())
+            .filter_map(|(q, &inside)| inside.then_some(q))
+    }
+
+    /// The solution in `configuration`, if there is one.
+    #[must_use]
+    pub fn find(&self, configuration: C) -> Option<J> {
+        self.configurations()
+            .iter()
+            .position(|&c| c == configuration)
+            .map(|i| self.joints[i])
+    }
+}
+
+impl<J, C> Deref for Solutions<J, C> {
+    type Target = [J];
+
+    fn deref(&self) -> &[J] {
+        &self.joints[..self.len]
+    }
+}
+
+impl<J, C> IntoIterator for Solutions<J, C> {
+    type Item = J;
+    type IntoIter = std::iter::Take<std::array::IntoIter<J, MAX_SOLUTIONS>>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.joints.into_iter().take(self.len)
+    }
+}
+
+impl<'a, J, C> IntoIterator for &'a Solutions<J, C> {
+    type Item = &'a J;
+    type IntoIter = std::slice::Iter<'a, J>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.joints[..self.len].iter()
+    }
+}
+
+/// `angle` wrapped into (−π, π].
+#[must_use]
+pub fn wrap_angle(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
+    let wrapped = angle - TAU * (angle / TAU).round();
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bring_inside_picks_the_nearest_representative() {
+        let l = JointLimits::from_degrees(-266.0, 266.0);
+        assert_eq!(l.bring_inside(1.0), Some(1.0));
+        let q = l.bring_inside(-300f64.to_radians()).expect("fits");
+        assert!((q - 60f64.to_radians()).abs() < 1e-15);
+        let q = l.bring_inside(400f64.to_radians()).expect("fits");
+        assert!((q - 40f64.to_radians()).abs() < 1e-14);
+        let narrow = JointLimits::from_degrees(-45.0, 45.0);
+        assert_eq!(narrow.bring_inside(PI), None);
+        // −100° + 360° = 260° is outside [−45°, 225°] too.
+        assert_eq!(
+            JointLimits::from_degrees(-45.0, 225.0).bring_inside(-100f64.to_radians()),
+            None
+        );
+        let q = JointLimits::from_degrees(-45.0, 225.0)
+            .bring_inside(-150f64.to_radians())
+            .expect("fits");
+        assert!((q - 210f64.to_radians()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn wrap_angle_lands_in_the_half_open_interval() {
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(7.0) - (7.0 - TAU)).abs() < 1e-15);
+        assert!((wrap_angle(-7.0) - (-7.0 + TAU)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn solutions_behave_like_a_slice() {
+        let mut s: Solutions<[f64; 2], u8> = Solutions::empty();
+        assert!(s.is_empty());
+        s.push([1.0, 2.0], 3, true);
+        s.push([4.0, 5.0], 6, false);
+        assert_eq!(s.len(), 2);
+        assert_eq!(s[1], [4.0, 5.0]);
+        assert_eq!(s.find(6), Some([4.0, 5.0]));
+        assert_eq!(s.within_limits().count(), 1);
+        let all: Vec<[f64; 2]> = s.into_iter().collect();
+        assert_eq!(all, vec![[1.0, 2.0], [4.0, 5.0]]);
+    }
+}

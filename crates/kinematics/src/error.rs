@@ -1,0 +1,164 @@
+//! The crate's error type and the input checks that produce it.
+
+use std::fmt;
+
+use thiserror::Error;
+
+/// Everything that can make a kinematics call fail.
+///
+/// Each variant names the offending value, so the message alone says what to fix.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum KinematicsError {
+    /// A number that must be finite was NaN or infinite.
+    #[error("{name} must be finite, got {value}")]
+    NonFinite {
+        /// Which argument or component.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+
+    /// A dimension that must be positive (or non-negative) was not.
+    #[error("{name} must be {requirement}, got {value}")]
+    InvalidDimension {
+        /// Which dimension.
+        name: &'static str,
+        /// What it must be ("positive", "non-negative", "smaller than l3", …).
+        requirement: &'static str,
+        /// The value given.
+        value: f64,
+    },
+
+    /// A joint's lower limit is above its upper limit (or one is NaN).
+    #[error("joint {joint}: lower limit {lower} is above upper limit {upper}")]
+    InvalidLimits {
+        /// Joint index, from 0.
+        joint: usize,
+        /// The lower limit given.
+        lower: f64,
+        /// The upper limit given.
+        upper: f64,
+    },
+
+    /// The target is outside the workspace.
+    #[error("target unreachable: {by} m {boundary}")]
+    Unreachable {
+        /// Which boundary of the workspace the target is past.
+        boundary: Boundary,
+        /// How far past it, in metres (always positive).
+        by: f64,
+    },
+
+    /// The target sits on a singularity where the asked-for joint angle is undefined.
+    #[error("singular target: {0}")]
+    Singular(Singularity),
+
+    /// The solution (or the joint vector given) violates a joint limit, and no multiple of 2π
+    /// brings it inside.
+    #[error("joint {joint} = {value} rad is outside its limits [{lower}, {upper}] rad")]
+    OutOfLimits {
+        /// Joint index, from 0.
+        joint: usize,
+        /// The angle, in radians.
+        value: f64,
+        /// Lower limit, radians.
+        lower: f64,
+        /// Upper limit, radians.
+        upper: f64,
+    },
+
+    /// An arm-configuration parameter (k1, k2 or k3) was not +1 or −1.
+    #[error("arm configuration parameter {name} must be +1 or -1, got {value}")]
+    InvalidConfiguration {
+        /// "k1", "k2" or "k3".
+        name: &'static str,
+        /// The value given.
+        value: i32,
+    },
+}
+
+/// The workspace boundary an unreachable target lies beyond.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Boundary {
+    /// Farther from the shoulder than the stretched arm reaches.
+    Outer,
+    /// Nearer to the shoulder than the folded arm reaches (links of unequal length).
+    Inner,
+    /// Inside the cylinder that the shoulder offset sweeps around the first joint's axis.
+    ShoulderOffset,
+}
+
+impl fmt::Display for Boundary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Outer => "beyond the outer reach of the arm",
+            Self::Inner => "inside the inner reach of the arm",
+            Self::ShoulderOffset => "inside the cylinder swept by the shoulder offset",
+        })
+    }
+}
+
+/// A singularity at which inverse kinematics has no unique answer and none is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Singularity {
+    /// The target (or wrist centre) is on the first joint's axis, so the first joint angle is
+    /// arbitrary.
+    Shoulder,
+    /// The arm is stretched or folded (sin of the elbow angle is zero), so the Jacobian has no
+    /// inverse.
+    Elbow,
+}
+
+impl fmt::Display for Singularity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Shoulder => {
+                "the target lies on the first joint's axis, so the first joint angle is arbitrary"
+            }
+            Self::Elbow => "the arm is stretched or folded, so its Jacobian has no inverse",
+        })
+    }
+}
+
+/// `value` if finite, else [`KinematicsError::NonFinite`].
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, KinematicsError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(KinematicsError::NonFinite { name, value })
+    }
+}
+
+/// Checks every component; `names[i]` names component i.
+pub(crate) fn all_finite(names: &[&'static str], values: &[f64]) -> Result<(), KinematicsError> {
+    for (name, &value) in names.iter().zip(values) {
+        finite(name, value)?;
+    }
+    Ok(())
+}
+
+/// `value` if finite and positive.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, KinematicsError> {
+    if finite(name, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(KinematicsError::InvalidDimension {
+            name,
+            requirement: "positive",
+            value,
+        })
+    }
+}
+
+/// `value` if finite and not negative.
+pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, KinematicsError> {
+    if finite(name, value)? >= 0.0 {
+        Ok(value)
+    } else {
+        Err(KinematicsError::InvalidDimension {
+            name,
+            requirement: "non-negative",
+            value,
+        })
+    }
+}

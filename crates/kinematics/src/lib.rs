@@ -1,0 +1,65 @@
+//! # knotpath-kinematics
+//!
+//! Forward and inverse kinematics, exact to floating-point precision, of the arms the
+//! knotpath documents use:
+//!
+//! - [`Planar2R`]: the slides' two-link planar arm, with its Jacobian and singularities;
+//! - [`Puma560`]: the PUMA 560 as the thesis formulates it (after Featherstone and Elgazzar),
+//!   with the arm configuration k1, k2, k3 ([`Puma560Configuration`]) and the Cartesian
+//!   vector (rx, ry, rz, r_φ, r_θ, r_ψ) ([`CartesianVector`]);
+//! - [`Puma560Dh`]: the PUMA 560 as a standard Denavit–Hartenberg chain with the classic
+//!   parameter set, all eight closed-form inverse solutions, joint limits reported per
+//!   solution; [`mapping`] converts between the two PUMA models;
+//! - [`Sir1`]: the three-joint SIR-1 of the obstacle-avoidance paper, with the positions of all
+//!   its joints for collision checks.
+//!
+//! Every arm implements [`Arm`], which the Cartesian approximation is generic over. Units are
+//! SI: metres and radians. Bad input is a [`KinematicsError`], never a panic: non-finite
+//! numbers, unreachable targets (with by how much), singular targets, joint limits.
+//!
+//! ```
+//! use knotpath_kinematics::{Arm, Puma560Configuration, Puma560Dh};
+//!
+//! let puma = Puma560Dh::classic();
+//! let q = [0.3, 0.9, -2.1, 0.4, 0.7, -0.2];
+//! let pose = puma.forward(&q);
+//! // All eight solutions reproduce the pose; one of them is q itself.
+//! let solutions = puma.inverse_all(&pose);
+//! assert_eq!(solutions.len(), 8);
+//! for s in &solutions {
+//!     let back = puma.forward(s);
+//!     assert!((back.translation.vector - pose.translation.vector).norm() < 1e-12);
+//! }
+//! let again = puma.inverse(&pose, puma.configuration(&q))?;
+//! assert!(again.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-10));
+//! # Ok::<(), knotpath_kinematics::KinematicsError>(())
+//! ```
+
+mod arm;
+mod configuration;
+mod error;
+mod planar_2r;
+pub mod puma560;
+mod sir1;
+mod trig;
+mod two_link;
+mod wrist;
+
+pub use arm::{Arm, JointLimits, MAX_SOLUTIONS, Solution, Solutions, wrap_angle};
+pub use configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
+pub use error::{Boundary, KinematicsError, Singularity};
+pub use planar_2r::Planar2R;
+pub use puma560::{
+    CartesianVector, DhLink, Puma560, Puma560Dh, Puma560DhDimensions, Puma560Dimensions, dh_chain,
+    mapping,
+};
+pub use sir1::{Facing, Sir1, Sir1Configuration, Sir1Joints};
+pub use two_link::REACH_TOLERANCE;
+pub use wrist::WRIST_SINGULAR_SINE;
+
+/// The code blocks of the workspace README, compiled and run as doc tests so that the quick
+/// start cannot rot. They live here because this crate's tests see both it and
+/// knotpath-profiles (a dev-dependency); the facade will take them over.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;

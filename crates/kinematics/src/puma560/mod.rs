@@ -1,0 +1,251 @@
+//! The PUMA 560 in two formulations: the thesis's ([`Puma560`], after Featherstone 1983 and
+//! Elgazzar 1985, with the arm configuration k1, k2, k3) and the standard Denavit–Hartenberg
+//! model ([`Puma560Dh`], with the classic parameter set and the closed-form inverse of Paul and
+//! Zhang 1986). [`mapping`] converts dimensions and joint angles between them.
+//!
+//! Both are a shoulder–elbow arm that turns its plane about the base z axis, with a lateral
+//! offset, followed by a spherical wrist; they differ in where each angle is measured from.
+//! The machinery they share lives here: the forward rotation as a product of half-angle
+//! quaternions, and the inverse as one batch of six arctangents per (shoulder, elbow) branch.
+
+mod dh;
+pub mod mapping;
+mod thesis;
+
+pub use dh::{DhLink, Puma560Dh, Puma560DhDimensions, dh_chain};
+pub use thesis::{CartesianVector, Puma560, Puma560Dimensions};
+
+use nalgebra::{Isometry3, Matrix3, Quaternion, Rotation3, Translation3, UnitQuaternion, Vector3};
+
+use crate::arm::{JointLimits, Solutions, fit_or_fail, fit_to_limits};
+use crate::configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
+use crate::error::{KinematicsError, all_finite, finite};
+use crate::trig::atan2_array;
+use crate::wrist::{self, WristArguments};
+
+/// An isometry from a rotation matrix known to be orthonormal (to rounding) and a position.
+#[inline]
+pub(crate) fn isometry(rotation: Matrix3<f64>, position: Vector3<f64>) -> Isometry3<f64> {
+    Isometry3::from_parts(
+        Translation3::from(position),
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(rotation)),
+    )
+}
+
+/// The pose's rotation matrix and position, after checking that both are finite.
+pub(crate) fn pose_parts(
+    pose: &Isometry3<f64>,
+) -> Result<(Matrix3<f64>, Vector3<f64>), KinematicsError> {
+    let p = pose.translation.vector;
+    all_finite(&["pose x", "pose y", "pose z"], p.as_slice())?;
+    let q = pose.rotation.quaternion();
+    all_finite(
+        &[
+            "pose quaternion i",
+            "pose quaternion j",
+            "pose quaternion k",
+            "pose quaternion w",
+        ],
+        q.coords.as_slice(),
+    )?;
+    Ok((*pose.rotation.to_rotation_matrix().matrix(), p))
+}
+
+/// The axis the shoulder, elbow and wrist-bend joints turn about at θ1 = 0, before the
+/// negation both models apply: y for the DH model, x for the thesis's.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum BendAxis {
+    X,
+    Y,
+}
+
+/// Sines and cosines of half angles, (sin, cos).
+type Half = (f64, f64);
+
+/// Rz(θ1)·R(−θ23)·Rz(θ4)·R(−θ5)·Rz(θ6), R about `axis`, as a unit quaternion (w, i, j, k)
+/// from the half angles: no square root, no matrix.
+#[inline]
+pub(crate) fn chain_rotation(
+    axis: BendAxis,
+    h1: Half,
+    h23: Half,
+    h4: Half,
+    h5: Half,
+    h6: Half,
+) -> UnitQuaternion<f64> {
+    // q ⊗ (c, 0, 0, s): about z.
+    let about_z = |[w, x, y, z]: [f64; 4], (s, c): Half| {
+        [w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s]
+    };
+    // q ⊗ (c, 0, −s, 0) or (c, −s, 0, 0): about the bend axis, by the negated angle.
+    let about_bend = |[w, x, y, z]: [f64; 4], (s, c): Half| match axis {
+        BendAxis::Y => [w * c + y * s, x * c + z * s, y * c - w * s, z * c - x * s],
+        BendAxis::X => [w * c + x * s, x * c - w * s, y * c - z * s, z * c + y * s],
+    };
+    let q = about_bend([h1.1, 0.0, 0.0, h1.0], h23);
+    let q = about_bend(about_z(q, h4), h5);
+    let [w, i, j, k] = about_z(q, h6);
+    UnitQuaternion::new_unchecked(Quaternion::new(w, i, j, k))
+}
+
+/// The tool z axis of a unit quaternion.
+#[inline]
+pub(crate) fn z_axis(q: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    Vector3::new(
+        2.0 * (x * z + w * y),
+        2.0 * (y * z - w * x),
+        1.0 - 2.0 * (x * x + y * y),
+    )
+}
+
+/// (sin, cos) of the full angle from those of its half.
+#[inline]
+pub(crate) fn double((s, c): Half) -> (f64, f64) {
+    (2.0 * s * c, (c - s) * (c + s))
+}
+
+/// Aᵀ·R, from A's columns.
+#[inline]
+pub(crate) fn transpose_times(a: [[f64; 3]; 3], r: &Matrix3<f64>) -> Matrix3<f64> {
+    let e = |i: usize, j: usize| a[i][0] * r[(0, j)] + a[i][1] * r[(1, j)] + a[i][2] * r[(2, j)];
+    Matrix3::new(
+        e(0, 0),
+        e(0, 1),
+        e(0, 2),
+        e(1, 0),
+        e(1, 1),
+        e(1, 2),
+        e(2, 0),
+        e(2, 1),
+        e(2, 2),
+    )
+}
+
+/// One (shoulder, elbow) branch before its arctangents: θ1, θ2, the elbow's relative angle,
+/// and the wrist's a, b, c (sin b ≥ 0).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Branch {
+    pub pairs: [(f64, f64); 6],
+    pub coupled: bool,
+}
+
+impl Branch {
+    pub(crate) fn new(
+        shoulder: (f64, f64),
+        elbow: &crate::two_link::Unresolved,
+        wrist: WristArguments,
+    ) -> Self {
+        let [a, b, c] = wrist.pairs;
+        Self {
+            pairs: [shoulder, elbow.first, elbow.second, a, b, c],
+            coupled: wrist.coupled,
+        }
+    }
+}
+
+/// What a PUMA model supplies to the shared inverse.
+pub(crate) trait PumaModel {
+    /// One branch for the pose (rotation `r`, flange position `p`), k1 and k2 ±1; `keep` is
+    /// the wrist's first angle a to keep at a singularity.
+    fn branch(
+        &self,
+        r: &Matrix3<f64>,
+        p: &Vector3<f64>,
+        k1: f64,
+        k2: f64,
+        keep: f64,
+    ) -> Result<Branch, KinematicsError>;
+
+    /// The wrist angle a that means θ4 = `theta4`.
+    fn wrist_first(&self, theta4: f64) -> f64;
+
+    /// Joint angles from (θ1, θ2, relative elbow angle, a, b, c).
+    fn joints(&self, angles: [f64; 6]) -> [f64; 6];
+
+    /// The joint limits.
+    fn joint_limits(&self) -> &[JointLimits; 6];
+}
+
+/// Angles of a branch's pairs, the wrist flipped if asked.
+#[inline]
+fn resolve<M: PumaModel>(model: &M, branch: &Branch, wrist: Wrist) -> [f64; 6] {
+    let angles = atan2_array(branch.pairs.map(|p| p.0), branch.pairs.map(|p| p.1));
+    flip_wrist(model, angles, branch.coupled, wrist)
+}
+
+#[inline]
+fn flip_wrist<M: PumaModel>(model: &M, angles: [f64; 6], coupled: bool, wrist: Wrist) -> [f64; 6] {
+    let [t1, t2, e, a, b, c] = angles;
+    let [a, b, c] = match wrist {
+        Wrist::NoFlip => [a, b, c],
+        Wrist::Flip => wrist::other_branch([a, b, c], coupled),
+    };
+    model.joints([t1, t2, e, a, b, c])
+}
+
+/// Inverse kinematics of either model in one configuration.
+pub(crate) fn inverse<M: PumaModel>(
+    model: &M,
+    pose: &Isometry3<f64>,
+    config: Puma560Configuration,
+    theta4: f64,
+) -> Result<[f64; 6], KinematicsError> {
+    finite("theta4", theta4)?;
+    let (r, p) = pose_parts(pose)?;
+    let branch = model.branch(
+        &r,
+        &p,
+        f64::from(config.k1()),
+        f64::from(config.k2()),
+        model.wrist_first(theta4),
+    )?;
+    let mut q = resolve(model, &branch, config.wrist);
+    fit_or_fail(&mut q, model.joint_limits())?;
+    Ok(q)
+}
+
+/// Every solution of either model, in the order of [`Puma560Configuration::ALL`]: the four
+/// branches' 24 arctangents in one batch, each wrist flipped for the second four.
+pub(crate) fn inverse_all<M: PumaModel>(
+    model: &M,
+    pose: &Isometry3<f64>,
+) -> Solutions<[f64; 6], Puma560Configuration> {
+    let mut all = Solutions::empty();
+    let Ok((r, p)) = pose_parts(pose) else {
+        return all;
+    };
+    const ARMS: [(Shoulder, Elbow, f64, f64); 4] = [
+        (Shoulder::Left, Elbow::Up, 1.0, 1.0),
+        (Shoulder::Left, Elbow::Down, 1.0, -1.0),
+        (Shoulder::Right, Elbow::Up, -1.0, 1.0),
+        (Shoulder::Right, Elbow::Down, -1.0, -1.0),
+    ];
+    let keep = model.wrist_first(0.0);
+    let branches = ARMS.map(|(_, _, k1, k2)| model.branch(&r, &p, k1, k2, keep).ok());
+    // Absent branches fill their lanes with (1, 1), an ordinary argument.
+    let mut ys = [1.0; 24];
+    let mut xs = [1.0; 24];
+    for (b, branch) in branches.iter().enumerate() {
+        if let Some(branch) = branch {
+            for (lane, &(y, x)) in branch.pairs.iter().enumerate() {
+                ys[6 * b + lane] = y;
+                xs[6 * b + lane] = x;
+            }
+        }
+    }
+    let angles = atan2_array(ys, xs);
+    for (b, branch) in branches.iter().enumerate() {
+        let Some(branch) = branch else {
+            continue;
+        };
+        let (shoulder, elbow, _, _) = ARMS[b];
+        let lanes: [f64; 6] = std::array::from_fn(|lane| angles[6 * b + lane]);
+        for wrist in [Wrist::NoFlip, Wrist::Flip] {
+            let mut q = flip_wrist(model, lanes, branch.coupled, wrist);
+            let inside = fit_to_limits(&mut q, model.joint_limits());
+            all.push(q, Puma560Configuration::new(shoulder, elbow, wrist), inside);
+        }
+    }
+    all
+}

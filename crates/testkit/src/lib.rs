@@ -1,0 +1,75 @@
+//! # knotpath-testkit
+//!
+//! Helpers the knotpath crates' tests share, so that every snapshot is formatted the same way
+//! and every tolerance means the same thing. A dev-dependency only; not published.
+//!
+//! ```
+//! use knotpath_testkit::{Lcg, close, fmt};
+//!
+//! assert_eq!(fmt(0.1 + 0.2), "0.300000000000");
+//! close(1.0 + 1e-13, 1.0, 1e-12);
+//! let mut rng = Lcg::new(1);
+//! let x = rng.uniform(-1.0, 1.0);
+//! assert!((-1.0..1.0).contains(&x));
+//! ```
+
+/// Formats a value for a snapshot: 12 significant digits (at most 12 decimals), so that
+/// rounding in the last bits of a result never changes a snapshot, and values below 1e-10 in
+/// magnitude (rounding residue of quantities that are zero) shown as 0.
+#[must_use]
+pub fn fmt(v: f64) -> String {
+    if v.abs() < 1e-10 {
+        return format!("{:.12}", 0.0);
+    }
+    let decimals = (11 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    format!("{v:.decimals$}")
+}
+
+/// `|actual − expected| <= tol · max(1, |expected|)`, with a message naming both.
+///
+/// # Panics
+/// When the values differ by more than that (it is an assertion).
+#[track_caller]
+pub fn close(actual: f64, expected: f64, tol: f64) {
+    let bound = tol * expected.abs().max(1.0);
+    assert!(
+        (actual - expected).abs() <= bound,
+        "{actual} differs from {expected} by {:e} (bound {bound:e})",
+        (actual - expected).abs()
+    );
+}
+
+/// Evenly spaced values t0, t0 + T/n, …, tf.
+#[must_use]
+pub fn grid(t0: f64, tf: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|i| t0 + (tf - t0) * i as f64 / n as f64)
+        .collect()
+}
+
+/// A seeded 64-bit linear congruential generator (Knuth's MMIX constants): reproducible
+/// random inputs for tests that sweep thousands of cases.
+#[derive(Debug, Clone)]
+pub struct Lcg(u64);
+
+impl Lcg {
+    /// A generator from a seed.
+    #[must_use]
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    /// A number uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+
+    /// N numbers, each uniform in its own [lo, hi).
+    pub fn vector<const N: usize>(&mut self, ranges: &[(f64, f64); N]) -> [f64; N] {
+        std::array::from_fn(|i| self.uniform(ranges[i].0, ranges[i].1))
+    }
+}
