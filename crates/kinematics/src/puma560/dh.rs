@@ -12,12 +12,14 @@ use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 
 use crate::arm::{Arm, JointLimits, Solutions, check_limits, wrap_angle};
 use crate::configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
-use crate::error::{Boundary, KinematicsError, Singularity, finite, non_negative, positive};
+use crate::error::{KinematicsError, finite, non_negative, positive};
 use crate::trig::{atan2, sin_cos, sin_cos_array};
-use crate::two_link::{self, REACH_TOLERANCE};
+use crate::two_link;
 use crate::wrist::{self, Keep};
 
-use super::{BendAxis, Branch, PumaModel, chain_rotation, double, transpose_times, z_axis};
+use super::{
+    BendAxis, Branch, PumaModel, chain_rotation, double, offset_reach, transpose_times, z_axis,
+};
 
 /// One row of a standard Denavit–Hartenberg table.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -315,18 +317,8 @@ impl PumaModel for Puma560Dh {
         let w = p - d.d6 * r.column(2);
         // θ1: x = r c1 + d3 s1, y = r s1 − d3 c1, the right arm (k1 = −1) with r ≥ 0.
         let (x, y) = (w.x, w.y);
-        let rho2 = x * x + y * y;
-        let bound = d.d3.abs() * (1.0 - REACH_TOLERANCE);
-        if rho2 < bound * bound {
-            return Err(KinematicsError::Unreachable {
-                boundary: Boundary::ShoulderOffset,
-                by: d.d3.abs() - rho2.sqrt(),
-            });
-        }
-        if rho2 == 0.0 {
-            return Err(KinematicsError::Singular(Singularity::Shoulder));
-        }
-        let reach = -k1 * (rho2 - d.d3 * d.d3).max(0.0).sqrt();
+        let (rho2, reach) = offset_reach(x, y, d.d3)?;
+        let reach = -k1 * reach;
         let (cx, sy) = (reach * x - d.d3 * y, d.d3 * x + reach * y);
         let inverse = 1.0 / rho2;
         let (c1, s1) = (cx * inverse, sy * inverse);

@@ -19,8 +19,9 @@ use nalgebra::{Isometry3, Matrix3, Quaternion, Rotation3, Translation3, UnitQuat
 
 use crate::arm::{JointLimits, Solutions, fit_or_fail, fit_to_limits};
 use crate::configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
-use crate::error::{KinematicsError, all_finite, finite};
+use crate::error::{Boundary, KinematicsError, Singularity, all_finite, finite};
 use crate::trig::atan2_array;
+use crate::two_link::REACH_TOLERANCE;
 use crate::wrist::{self, WristArguments};
 
 /// An isometry from a rotation matrix known to be orthonormal (to rounding) and a position.
@@ -120,6 +121,28 @@ pub(crate) fn transpose_times(a: [[f64; 3]; 3], r: &Matrix3<f64>) -> Matrix3<f64
         e(2, 1),
         e(2, 2),
     )
+}
+
+/// The wrist centre's squared distance ρ² from the joint 1 axis and its reach √(ρ² − d²) in
+/// the arm plane, for a lateral shoulder offset d.
+///
+/// # Errors
+/// [`KinematicsError::Unreachable`] with [`Boundary::ShoulderOffset`] inside the cylinder of
+/// radius |d| about the axis; [`KinematicsError::Singular`] on the axis itself (d = 0).
+#[inline]
+pub(crate) fn offset_reach(x: f64, y: f64, d: f64) -> Result<(f64, f64), KinematicsError> {
+    let rho2 = x * x + y * y;
+    let bound = d.abs() * (1.0 - REACH_TOLERANCE);
+    if rho2 < bound * bound {
+        return Err(KinematicsError::Unreachable {
+            boundary: Boundary::ShoulderOffset,
+            by: d.abs() - rho2.sqrt(),
+        });
+    }
+    if rho2 == 0.0 {
+        return Err(KinematicsError::Singular(Singularity::Shoulder));
+    }
+    Ok((rho2, (rho2 - d * d).max(0.0).sqrt()))
 }
 
 /// One (shoulder, elbow) branch before its arctangents: θ1, θ2, the elbow's relative angle,

@@ -19,15 +19,14 @@ use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 
 use crate::arm::{Arm, JointLimits, Solutions, check_limits, wrap_angle};
 use crate::configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
-use crate::error::{
-    Boundary, KinematicsError, Singularity, all_finite, finite, non_negative, positive,
-};
+use crate::error::{KinematicsError, all_finite, finite, non_negative, positive};
 use crate::trig::{sin_cos, sin_cos_array};
-use crate::two_link::{self, REACH_TOLERANCE};
+use crate::two_link;
 use crate::wrist::{self, Keep};
 
 use super::{
-    BendAxis, Branch, PumaModel, chain_rotation, double, isometry, transpose_times, z_axis,
+    BendAxis, Branch, PumaModel, chain_rotation, double, isometry, offset_reach, transpose_times,
+    z_axis,
 };
 
 /// The thesis's link dimensions, metres, under the thesis's symbols (figures 2 to 5).
@@ -401,19 +400,9 @@ impl PumaModel for Puma560 {
         // θ1 (eq 8): w1 = (−Wb s1 − d c1, Wb c1 − d s1) solved for (c1, s1), Wb = k1 l,
         // l = √(w1x² + w1y² − d²); the same angle as θ1 = atan2(−k1 w1x, k1 w1y) − k1
         // atan2(d, l), without the two arctangents.
-        let rho2 = w1.x * w1.x + w1.y * w1.y;
         let d = self.d;
-        let bound = d.abs() * (1.0 - REACH_TOLERANCE);
-        if rho2 < bound * bound {
-            return Err(KinematicsError::Unreachable {
-                boundary: Boundary::ShoulderOffset,
-                by: d.abs() - rho2.sqrt(),
-            });
-        }
-        if rho2 == 0.0 {
-            return Err(KinematicsError::Singular(Singularity::Shoulder));
-        }
-        let wb = k1 * (rho2 - d * d).max(0.0).sqrt();
+        let (rho2, l) = offset_reach(w1.x, w1.y, d)?;
+        let wb = k1 * l;
         let (cx, sy) = (wb * w1.y - d * w1.x, -wb * w1.x - d * w1.y);
         let inverse = 1.0 / rho2;
         let (c1, s1) = (cx * inverse, sy * inverse);
