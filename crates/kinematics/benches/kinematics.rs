@@ -1,14 +1,13 @@
 //! Criterion benches of the kinematics hot paths: PUMA 560 forward kinematics, the inverse in
-//! one configuration, and all eight solutions, for both models; the SIR-1 and 2R inverses.
+//! one configuration, and all eight solutions, for both models; the SIR-1 and 2R inverses; and
+//! the C library's sin_cos and atan2 for comparison.
 //!
 //! `cargo bench -p knotpath-kinematics`
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use knotpath_kinematics::{
-    Arm, Elbow, Planar2R, Puma560, Puma560Configuration, Puma560Dh, Sir1, Sir1Configuration,
-};
+use knotpath_kinematics::{Arm, Elbow, Planar2R, Puma560, Puma560Dh, Sir1, Sir1Configuration};
 use nalgebra::{Point2, Point3};
 
 const Q: [f64; 6] = [0.3, 0.9, -2.1, 0.4, 0.7, -0.2];
@@ -32,12 +31,7 @@ fn puma_thesis(c: &mut Criterion) {
     let arm = Puma560::standard();
     let q = [1.2, 0.4, 0.8, 0.4, 0.7, -0.2];
     let pose = arm.forward(&q);
-    let config = Puma560Configuration::from_k(1, 1, 1).unwrap_or_default();
-    let config = if arm.inverse(&pose, config).is_ok() {
-        config
-    } else {
-        arm.configuration(&q)
-    };
+    let config = arm.configuration(&q);
     let mut g = c.benchmark_group("puma560 thesis");
     g.bench_function("forward", |b| b.iter(|| arm.forward(black_box(&q))));
     g.bench_function("direct (vector and configuration)", |b| {
@@ -67,5 +61,22 @@ fn small_arms(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, puma_dh, puma_thesis, small_arms);
+/// What the C library's trigonometry costs per call: why the crate evaluates its own kernels
+/// (six of each per PUMA call would take most of the forward and inverse budgets).
+fn library_trigonometry(c: &mut Criterion) {
+    let mut g = c.benchmark_group("library");
+    g.bench_function("f64::sin_cos", |b| b.iter(|| black_box(0.7f64).sin_cos()));
+    g.bench_function("f64::atan2", |b| {
+        b.iter(|| black_box(0.7f64).atan2(black_box(-0.3)))
+    });
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    puma_dh,
+    puma_thesis,
+    small_arms,
+    library_trigonometry
+);
 criterion_main!(benches);

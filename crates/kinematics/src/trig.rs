@@ -1,8 +1,9 @@
 //! Sine-and-cosine and arctangent for the kinematics hot paths, over arrays of angles.
 //!
 //! `f64::sin_cos` and `f64::atan2` go through the C library and cost about 19 ns and 23 ns
-//! here (2-core EPYC, baseline x86-64); six of each would take the PUMA forward and inverse
-//! kinematics past their 100 ns and 200 ns budgets. These evaluate the classic minimax
+//! here (2-core EPYC, baseline x86-64; `cargo bench -p knotpath-kinematics -- library`); six
+//! of each would take the PUMA forward and inverse kinematics past their 100 ns and 200 ns
+//! budgets. These evaluate the classic minimax
 //! kernels of Sun's fdlibm (their coefficients; within one ulp on the reduced range) without
 //! branches, over a fixed-size array, so that the compiler runs two lanes at a time (SSE2):
 //!
