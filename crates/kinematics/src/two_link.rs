@@ -27,6 +27,20 @@ pub(crate) struct Unresolved {
     pub sin_second: f64,
 }
 
+impl Unresolved {
+    /// (sin, cos) of first + second + an offset given by its sine and cosine: the direction of
+    /// the second link, turned by the offset.
+    #[inline]
+    pub(crate) fn total(&self, sin_offset: f64, cos_offset: f64) -> (f64, f64) {
+        let c = self.cos_first * self.cos_second - self.sin_first * self.sin_second;
+        let s = self.sin_first * self.cos_second + self.cos_first * self.sin_second;
+        (
+            s * cos_offset + c * sin_offset,
+            c * cos_offset - s * sin_offset,
+        )
+    }
+}
+
 /// One solution of the two-link subproblem.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct TwoLink {

@@ -325,11 +325,8 @@ impl PumaModel for Puma560Dh {
         // θ2 and θ3 + φ3: links a2 and l3 in the (reach, height) plane, sin(θ3 + φ3) of the
         // sign k1·k2 (the thesis's θ3′ rule).
         let elbow = two_link::solve_unresolved(d.a2, self.l3, reach, w.z - d.d1, k1 * k2)?;
-        let c = elbow.cos_first * elbow.cos_second - elbow.sin_first * elbow.sin_second;
-        let sn = elbow.sin_first * elbow.cos_second + elbow.cos_first * elbow.sin_second;
         // θ2 + θ3 = (θ2 + θ3 + φ3) − φ3.
-        let c23 = c * self.cos_phi3 + sn * self.sin_phi3;
-        let s23 = sn * self.cos_phi3 - c * self.sin_phi3;
+        let (s23, c23) = elbow.total(-self.sin_phi3, self.cos_phi3);
         // R03 = Rz(θ1)·Ry(−θ23), by columns; R36 = R03ᵀ·R.
         let r03 = [
             [c1 * c23, s1 * c23, s23],

@@ -417,10 +417,7 @@ impl PumaModel for Puma560 {
             k1 * k2,
         )?;
         // θ2 + θ3 = θ2 + θ3′ + δ.
-        let c = elbow.cos_first * elbow.cos_second - elbow.sin_first * elbow.sin_second;
-        let sn = elbow.sin_first * elbow.cos_second + elbow.cos_first * elbow.sin_second;
-        let c23 = c * self.cos_delta - sn * self.sin_delta;
-        let s23 = sn * self.cos_delta + c * self.sin_delta;
+        let (s23, c23) = elbow.total(self.sin_delta, self.cos_delta);
         // The wrist (eqs 12 to 15): Rz(θ4)·Rx(−θ5)·Rz(θ6) = Aᵀ·R with A = Rz(θ1)·Rx(−θ23),
         // by columns.
         let arm = [
