@@ -135,8 +135,7 @@ impl Planar2R {
     fn solve(&self, target: &Point2<f64>, elbow: Elbow) -> Result<[f64; 2], KinematicsError> {
         all_finite(&["target x", "target y"], target.coords.as_slice())?;
         let sign = if elbow == Elbow::Down { 1.0 } else { -1.0 };
-        let s = two_link::solve(self.l1, self.l2, target.x, target.y, sign)?;
-        Ok([s.first, s.second])
+        two_link::solve(self.l1, self.l2, target.x, target.y, sign)
     }
 }
 

@@ -206,8 +206,8 @@ impl Sir1 {
         } else {
             facing_sign
         };
-        let s = two_link::solve(self.a2, self.a3, signed_reach, p.z - self.d1, sign)?;
-        Ok([theta1, s.first, s.second])
+        let [t2, t3] = two_link::solve(self.a2, self.a3, signed_reach, p.z - self.d1, sign)?;
+        Ok([theta1, t2, t3])
     }
 }
 

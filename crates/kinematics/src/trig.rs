@@ -1,8 +1,7 @@
 //! Sine-and-cosine and arctangent for the kinematics hot paths, over arrays of angles.
 //!
-//! `f64::sin_cos` and `f64::atan2` go through the C library and cost about 13 ns (19 ns over
-//! arguments spread across ±π) and 22 ns here (2-core EPYC, baseline x86-64; `cargo bench -p
-//! knotpath-kinematics -- library` measures them at one argument); six
+//! `f64::sin_cos` and `f64::atan2` go through the C library and cost about 13 ns and 22 ns
+//! here (2-core EPYC, baseline x86-64; `cargo bench -p knotpath-kinematics -- library`); six
 //! of each would take the PUMA forward and inverse kinematics past their 100 ns and 200 ns
 //! budgets. These evaluate the classic minimax
 //! kernels of Sun's fdlibm (their coefficients; within one ulp on the reduced range) without

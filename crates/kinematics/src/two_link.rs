@@ -41,24 +41,8 @@ impl Unresolved {
     }
 }
 
-/// One solution of the two-link subproblem.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct TwoLink {
-    /// Angle of the first link from the x axis, radians, in (−π, π].
-    pub first: f64,
-    /// Angle of the second link relative to the first, radians, in (−π, π].
-    pub second: f64,
-    /// cos of `first`.
-    pub cos_first: f64,
-    /// sin of `first`.
-    pub sin_first: f64,
-    /// cos of `second`.
-    pub cos_second: f64,
-    /// sin of `second`.
-    pub sin_second: f64,
-}
-
-/// Solves the subproblem; `sign` (+1 or −1) picks the branch with sin(second) of that sign.
+/// Solves the subproblem: [first, second], each in (−π, π]; `sign` (+1 or −1) picks the branch
+/// with sin(second) of that sign.
 ///
 /// The sine of the relative angle comes from the product ((l1 + l2)² − n²)(n² − (l1 − l2)²),
 /// which keeps full relative precision near the stretched and folded boundaries where
@@ -69,17 +53,12 @@ pub(crate) fn solve(
     x: f64,
     y: f64,
     sign: f64,
-) -> Result<TwoLink, KinematicsError> {
+) -> Result<[f64; 2], KinematicsError> {
     let u = solve_unresolved(l1, l2, x, y, sign)?;
-    let [first, second] = atan2_array([u.first.0, u.second.0], [u.first.1, u.second.1]);
-    Ok(TwoLink {
-        first,
-        second,
-        cos_first: u.cos_first,
-        sin_first: u.sin_first,
-        cos_second: u.cos_second,
-        sin_second: u.sin_second,
-    })
+    Ok(atan2_array(
+        [u.first.0, u.second.0],
+        [u.first.1, u.second.1],
+    ))
 }
 
 /// [`solve`] without its two arctangents.
@@ -140,10 +119,10 @@ pub(crate) fn solve_unresolved(
 mod tests {
     use super::*;
 
-    fn tip(l1: f64, l2: f64, s: &TwoLink) -> (f64, f64) {
+    fn tip(l1: f64, l2: f64, [first, second]: [f64; 2]) -> (f64, f64) {
         (
-            l1 * s.first.cos() + l2 * (s.first + s.second).cos(),
-            l1 * s.first.sin() + l2 * (s.first + s.second).sin(),
+            l1 * first.cos() + l2 * (first + second).cos(),
+            l1 * first.sin() + l2 * (first + second).sin(),
         )
     }
 
@@ -151,12 +130,17 @@ mod tests {
     fn both_branches_reach_the_target() {
         for &(x, y) in &[(0.3, 0.2), (-0.4, 0.1), (0.0, -0.5), (0.45, 0.0)] {
             for sign in [1.0, -1.0] {
-                let s = solve(0.3, 0.25, x, y, sign).expect("reachable");
-                let (px, py) = tip(0.3, 0.25, &s);
+                let angles = solve(0.3, 0.25, x, y, sign).expect("reachable");
+                let (px, py) = tip(0.3, 0.25, angles);
                 assert!((px - x).abs() < 1e-15 && (py - y).abs() < 1e-15);
-                assert!(s.sin_second * sign >= 0.0);
-                assert!((s.cos_first - s.first.cos()).abs() < 1e-15);
-                assert!((s.sin_first - s.first.sin()).abs() < 1e-15);
+                // The sines and cosines handed to the PUMA models match the angles.
+                let u = solve_unresolved(0.3, 0.25, x, y, sign).expect("reachable");
+                let [first, second] = angles;
+                assert!(u.sin_second * sign >= 0.0);
+                assert!((u.cos_first - first.cos()).abs() < 1e-15);
+                assert!((u.sin_first - first.sin()).abs() < 1e-15);
+                assert!((u.cos_second - second.cos()).abs() < 1e-15);
+                assert!((u.sin_second - second.sin()).abs() < 1e-15);
             }
         }
     }
@@ -164,9 +148,9 @@ mod tests {
     #[test]
     fn boundaries() {
         // Stretched: one solution, second = 0 on both branches.
-        let s = solve(0.3, 0.25, 0.55, 0.0, -1.0).expect("on the boundary");
-        assert_eq!(s.second, 0.0);
-        assert_eq!(s.first, 0.0);
+        let [first, second] = solve(0.3, 0.25, 0.55, 0.0, -1.0).expect("on the boundary");
+        assert_eq!(second, 0.0);
+        assert_eq!(first, 0.0);
         // A hair outside, within the tolerance: clamped onto the boundary.
         assert!(solve(0.3, 0.25, 0.55 * (1.0 + 1e-13), 0.0, 1.0).is_ok());
         match solve(0.3, 0.25, 0.6, 0.0, 1.0) {

@@ -90,23 +90,10 @@ pub(crate) fn other_branch([a, b, c]: [f64; 3], coupled: bool) -> [f64; 3] {
     }
 }
 
-/// (a, b, c) of `m` on the branch with sin b ≥ 0 (`positive`) or ≤ 0.
-pub(crate) fn decompose(m: &Matrix3<f64>, positive: bool, keep: Keep) -> [f64; 3] {
+/// (a, b, c) of `m` on the branch with sin b ≥ 0; [`other_branch`] gives the other.
+pub(crate) fn decompose(m: &Matrix3<f64>, keep: Keep) -> [f64; 3] {
     let args = arguments(m, keep);
-    let angles = atan2_array(args.pairs.map(|(y, _)| y), args.pairs.map(|(_, x)| x));
-    if positive {
-        angles
-    } else {
-        other_branch(angles, args.coupled)
-    }
-}
-
-/// Both branches at once, (sin b ≥ 0, sin b ≤ 0), as [`decompose`] gives them.
-#[cfg(test)]
-pub(crate) fn decompose_both(m: &Matrix3<f64>, keep: Keep) -> ([f64; 3], [f64; 3]) {
-    let args = arguments(m, keep);
-    let angles = atan2_array(args.pairs.map(|(y, _)| y), args.pairs.map(|(_, x)| x));
-    (angles, other_branch(angles, args.coupled))
+    atan2_array(args.pairs.map(|(y, _)| y), args.pairs.map(|(_, x)| x))
 }
 
 /// a + π wrapped into (−π, π].
@@ -150,37 +137,35 @@ mod tests {
         let mut next = || rng.uniform(-std::f64::consts::PI, std::f64::consts::PI);
         for _ in 0..10_000 {
             let m = rebuild([next(), next(), next()]);
-            for positive in [true, false] {
-                let angles = decompose(&m, positive, Keep::First(0.0));
-                assert_eq!(angles[1] >= 0.0, positive);
+            let positive = decompose(&m, Keep::First(0.0));
+            let negative = other_branch(positive, arguments(&m, Keep::First(0.0)).coupled);
+            assert!(positive[1] >= 0.0 && negative[1] <= 0.0);
+            for angles in [positive, negative] {
                 assert!((rebuild(angles) - m).amax() < 1e-14);
+                assert!(angles.iter().all(|a| a.abs() <= std::f64::consts::PI));
             }
         }
     }
 
     #[test]
-    fn both_branches_match_the_single_calls() {
-        for angles in [
-            [0.3, 1.2, -2.0],
-            [2.0, -0.4, 3.0],
-            [0.1, 0.0, 0.5],
-            [1.0, std::f64::consts::PI - 1e-5, 0.2],
-        ] {
-            let m = rebuild(angles);
-            let (p, n) = decompose_both(&m, Keep::First(0.5));
-            assert_eq!(p, decompose(&m, true, Keep::First(0.5)));
-            assert_eq!(n, decompose(&m, false, Keep::First(0.5)));
-        }
+    fn the_other_branch_of_a_coupled_wrist_keeps_the_kept_angle() {
+        let m = rebuild([0.7, 0.0, 0.0]);
+        let args = arguments(&m, Keep::First(0.25));
+        assert!(args.coupled);
+        let positive = decompose(&m, Keep::First(0.25));
+        let negative = other_branch(positive, true);
+        assert_eq!(negative[0], positive[0]);
+        assert!((rebuild(negative) - m).amax() < 1e-15);
     }
 
     #[test]
     fn singular_wrist_keeps_the_chosen_angle() {
         for (b, total) in [(0.0, 0.7), (1e-14, -2.0), (std::f64::consts::PI, 1.3)] {
             let m = rebuild([total, b, 0.0]);
-            let kept = decompose(&m, true, Keep::First(0.25));
+            let kept = decompose(&m, Keep::First(0.25));
             assert!((kept[0] - 0.25).abs() < 1e-16);
             assert!((rebuild(kept) - m).amax() < 1e-13);
-            let last = decompose(&m, true, Keep::Last(0.0));
+            let last = decompose(&m, Keep::Last(0.0));
             assert_eq!(last[2], 0.0);
             assert!((rebuild(last) - m).amax() < 1e-13);
         }

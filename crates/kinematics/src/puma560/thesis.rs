@@ -132,7 +132,7 @@ impl CartesianVector {
     }
 
     pub(crate) fn from_parts(rotation: &Matrix3<f64>, position: Vector3<f64>) -> Self {
-        let [r_phi, r_theta, r_psi] = wrist::decompose(rotation, true, Keep::Last(0.0));
+        let [r_phi, r_theta, r_psi] = wrist::decompose(rotation, Keep::Last(0.0));
         Self {
             position,
             r_phi,
