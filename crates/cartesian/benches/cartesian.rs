@@ -1,0 +1,102 @@
+//! Criterion benches of the Cartesian approximation: the whole thesis cycloid case (the
+//! thesis's midpoint procedure, and the default with the dense check), its stages, and the
+//! evaluations the algorithm repeats.
+//!
+//! `cargo bench -p knotpath-cartesian`
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use knotpath_cartesian::{
+    CartesianPath, KnotCheck, KnotSearch, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES,
+    ThesisCycloid, approximate, min_polygon_sides, segment_by_curvature, thesis_arm,
+};
+
+fn whole(c: &mut Criterion) {
+    let arm = thesis_arm();
+    let path = ThesisCycloid::thesis();
+    let mut g = c.benchmark_group("thesis cycloid, whole approximation");
+    for (name, check, search, samples) in [
+        (
+            "midpoint check (the thesis), 1 dense sample",
+            KnotCheck::Midpoint,
+            KnotSearch::Bisection,
+            1,
+        ),
+        (
+            "midpoint check (the thesis)",
+            KnotCheck::Midpoint,
+            KnotSearch::Bisection,
+            15,
+        ),
+        (
+            "dense check, 7 samples",
+            KnotCheck::Dense,
+            KnotSearch::Bisection,
+            7,
+        ),
+        (
+            "dense check (default)",
+            KnotCheck::Dense,
+            KnotSearch::Bisection,
+            15,
+        ),
+        (
+            "dense check, scaled search",
+            KnotCheck::Dense,
+            KnotSearch::Scaled,
+            15,
+        ),
+    ] {
+        let settings = Settings {
+            check,
+            search,
+            dense_samples: samples,
+            ..Settings::default()
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                approximate(
+                    black_box(&arm),
+                    THESIS_CONFIGURATION,
+                    black_box(&path),
+                    &THESIS_TOLERANCES,
+                    &settings,
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+fn stages(c: &mut Criterion) {
+    let path = ThesisCycloid::thesis();
+    let arm = thesis_arm();
+    let mut g = c.benchmark_group("thesis cycloid, stages");
+    g.bench_function("segmentation (section 3.2)", |b| {
+        b.iter(|| segment_by_curvature(black_box(&path), THESIS_TOLERANCES.curvature, 2))
+    });
+    g.bench_function("N* (eq 17)", |b| {
+        b.iter(|| min_polygon_sides(black_box(THESIS_TOLERANCES.polygon_area)))
+    });
+    g.bench_function("path pose", |b| {
+        b.iter(|| black_box(&path).pose(black_box(0.37)))
+    });
+    g.bench_function("curvature (eq 16)", |b| {
+        b.iter(|| black_box(&path).curvature(black_box(0.37)))
+    });
+    let pose = path.pose(0.37);
+    g.bench_function("inverse kinematics of a knot", |b| {
+        b.iter(|| {
+            knotpath_kinematics::Arm::inverse(
+                black_box(&arm),
+                black_box(&pose),
+                THESIS_CONFIGURATION,
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, whole, stages);
+criterion_main!(benches);

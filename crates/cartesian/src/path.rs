@@ -1,0 +1,243 @@
+//! The [`CartesianPath`] trait every path implements, the [`PathState`] it returns, and the
+//! curvature (the thesis's eq 16) and tangent every path gets by default.
+
+use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+
+use crate::error::CartesianError;
+
+/// Position of the end effector and its first two time derivatives at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathState {
+    /// P(t), metres.
+    pub position: Point3<f64>,
+    /// dP/dt, m/s.
+    pub velocity: Vector3<f64>,
+    /// d²P/dt², m/s².
+    pub acceleration: Vector3<f64>,
+}
+
+impl PathState {
+    /// A state at rest at `position`.
+    #[must_use]
+    pub fn at_rest(position: Point3<f64>) -> Self {
+        Self {
+            position,
+            velocity: Vector3::zeros(),
+            acceleration: Vector3::zeros(),
+        }
+    }
+}
+
+/// A speed below this fraction of |P̈|·(tf − t0) counts as zero: the path is stationary there.
+///
+/// The velocity of a path that stops is a difference of terms of size |P̈|·T, so its rounding
+/// residue is about 1e-16 of that; the threshold sits well above the residue and far below any
+/// speed at which the tangent is still well defined (at 1e-10 of it the direction of the
+/// computed velocity is still good to about 1e-6 rad).
+pub const STATIONARY_SPEED_RATIO: f64 = 1e-10;
+
+/// An end-effector path: a position with its derivatives, and an orientation, over a time
+/// interval [t0, tf].
+///
+/// # Outside [t0, tf]
+/// Like a [`Profile`](knotpath_profiles::Profile), a path **holds its end state**: for t < t0
+/// it returns the state at t0, for t > tf the state at tf.
+///
+/// # Curvature and tangent
+/// The provided [`CartesianPath::curvature`] is the thesis's eq (16) on the time derivatives
+/// and [`CartesianPath::tangent`] the direction of motion. Where the path stops (a cusp, or a
+/// rest point of its time law) both are computed from what is still defined: the tangent from
+/// the acceleration, the curvature not at all (an error naming t). Paths that know their
+/// geometry (a line, a graph Y = f(X)) override the curvature, so that a rest-to-rest time law
+/// does not make it undefined.
+pub trait CartesianPath {
+    /// The start time t0, s.
+    fn start_time(&self) -> f64;
+
+    /// The end time tf, s (after t0).
+    fn end_time(&self) -> f64;
+
+    /// tf − t0, s.
+    fn duration(&self) -> f64 {
+        self.end_time() - self.start_time()
+    }
+
+    /// Position, velocity and acceleration at `t`.
+    fn state(&self, t: f64) -> PathState;
+
+    /// The end effector's orientation at `t`, in the base frame.
+    fn orientation(&self, t: f64) -> UnitQuaternion<f64>;
+
+    /// P(t).
+    fn position(&self, t: f64) -> Point3<f64> {
+        self.state(t).position
+    }
+
+    /// The pose (position and orientation) at `t`.
+    fn pose(&self, t: f64) -> Isometry3<f64> {
+        Isometry3::from_parts(Translation3::from(self.position(t)), self.orientation(t))
+    }
+
+    /// The curvature κ(t), 1/m: the thesis's eq (16),
+    /// κ = ((Ṗ·Ṗ)(P̈·P̈) − (Ṗ·P̈)²)^½ / (Ṗ·Ṗ)^{3/2}, computed as |Ṗ × P̈| / |Ṗ|³ (the same
+    /// number by Lagrange's identity, without the cancellation of the difference).
+    ///
+    /// # Errors
+    /// [`CartesianError::Stationary`] where the path does not move (speed below
+    /// [`STATIONARY_SPEED_RATIO`] of |P̈|·(tf − t0)), e.g. at the cycloid's cusps;
+    /// [`CartesianError::NonFinite`] for a NaN time.
+    fn curvature(&self, t: f64) -> Result<f64, CartesianError> {
+        let state = self.state(checked_time(t)?);
+        let speed = state.velocity.norm();
+        if is_stationary(speed, state.acceleration.norm(), self.duration()) {
+            return Err(CartesianError::Stationary {
+                time: t,
+                speed,
+                what: "the curvature",
+            });
+        }
+        finite_at(t, curvature_of(&state.velocity, &state.acceleration))
+    }
+
+    /// The unit tangent in the direction of motion at `t`: Ṗ/|Ṗ|; where the path stops, the
+    /// direction it leaves in, P̈/|P̈| (the limit of Ṗ/|Ṗ| from the right).
+    ///
+    /// # Errors
+    /// [`CartesianError::Stationary`] where both Ṗ and P̈ vanish (a path that does not move,
+    /// such as a pure rotation); [`CartesianError::NonFinite`] for a NaN time.
+    fn tangent(&self, t: f64) -> Result<Unit<Vector3<f64>>, CartesianError> {
+        let state = self.state(checked_time(t)?);
+        let speed = state.velocity.norm();
+        let acceleration = state.acceleration.norm();
+        let direction = if is_stationary(speed, acceleration, self.duration()) {
+            state.acceleration
+        } else {
+            state.velocity
+        };
+        Unit::try_new(direction, 0.0)
+            .filter(|u| u.iter().all(|c| c.is_finite()))
+            .ok_or(CartesianError::Stationary {
+                time: t,
+                speed,
+                what: "the tangent",
+            })
+    }
+
+    /// This path's position with the orientation of `orientation` (evaluated at the same
+    /// times, so it holds its end orientation outside its own interval).
+    fn with_orientation<R: CartesianPath>(self, orientation: R) -> WithOrientation<Self, R>
+    where
+        Self: Sized,
+    {
+        WithOrientation {
+            position: self,
+            orientation,
+        }
+    }
+}
+
+/// A NaN time is an error; any other time is clamped by the paths themselves.
+fn checked_time(t: f64) -> Result<f64, CartesianError> {
+    if t.is_nan() {
+        Err(CartesianError::NonFinite {
+            name: "time",
+            value: t,
+        })
+    } else {
+        Ok(t)
+    }
+}
+
+/// `value` if finite, else the path is not finite at `t`.
+pub(crate) fn finite_at(t: f64, value: f64) -> Result<f64, CartesianError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(CartesianError::NonFinitePath { time: t })
+    }
+}
+
+/// Whether a speed counts as zero (see [`STATIONARY_SPEED_RATIO`]).
+pub(crate) fn is_stationary(speed: f64, acceleration: f64, duration: f64) -> bool {
+    speed == 0.0 || speed <= STATIONARY_SPEED_RATIO * acceleration * duration
+}
+
+/// |v × a| / |v|³.
+pub(crate) fn curvature_of(velocity: &Vector3<f64>, acceleration: &Vector3<f64>) -> f64 {
+    let speed = velocity.norm();
+    velocity.cross(acceleration).norm() / (speed * speed * speed)
+}
+
+/// `t` clamped to [t0, tf] (NaN stays NaN).
+#[inline]
+pub(crate) fn clamp_time(t: f64, t0: f64, tf: f64) -> f64 {
+    if t < t0 {
+        t0
+    } else if t > tf {
+        tf
+    } else {
+        t
+    }
+}
+
+/// A path's position with another path's orientation (see
+/// [`CartesianPath::with_orientation`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WithOrientation<P, R> {
+    position: P,
+    orientation: R,
+}
+
+impl<P: CartesianPath, R: CartesianPath> CartesianPath for WithOrientation<P, R> {
+    fn start_time(&self) -> f64 {
+        self.position.start_time()
+    }
+    fn end_time(&self) -> f64 {
+        self.position.end_time()
+    }
+    fn state(&self, t: f64) -> PathState {
+        self.position.state(t)
+    }
+    fn orientation(&self, t: f64) -> UnitQuaternion<f64> {
+        self.orientation.orientation(t)
+    }
+    fn curvature(&self, t: f64) -> Result<f64, CartesianError> {
+        self.position.curvature(t)
+    }
+    fn tangent(&self, t: f64) -> Result<Unit<Vector3<f64>>, CartesianError> {
+        self.position.tangent(t)
+    }
+}
+
+macro_rules! forward_path {
+    ($($wrapper:ty),*) => {$(
+        impl<P: CartesianPath + ?Sized> CartesianPath for $wrapper {
+            fn start_time(&self) -> f64 {
+                (**self).start_time()
+            }
+            fn end_time(&self) -> f64 {
+                (**self).end_time()
+            }
+            fn state(&self, t: f64) -> PathState {
+                (**self).state(t)
+            }
+            fn orientation(&self, t: f64) -> UnitQuaternion<f64> {
+                (**self).orientation(t)
+            }
+            fn position(&self, t: f64) -> Point3<f64> {
+                (**self).position(t)
+            }
+            fn pose(&self, t: f64) -> Isometry3<f64> {
+                (**self).pose(t)
+            }
+            fn curvature(&self, t: f64) -> Result<f64, CartesianError> {
+                (**self).curvature(t)
+            }
+            fn tangent(&self, t: f64) -> Result<Unit<Vector3<f64>>, CartesianError> {
+                (**self).tangent(t)
+            }
+        }
+    )*};
+}
+
+forward_path!(&P, Box<P>);

@@ -1,0 +1,200 @@
+//! The thesis's section 3.3: the number of polygon sides N* of eq (17), and the
+//! approximation of a path segment by line segments with the corrected iteration of
+//! section 4.4, item 1.
+
+use std::f64::consts::{PI, TAU};
+
+use nalgebra::{Unit, Vector3};
+
+use crate::error::{CartesianError, finite};
+use crate::path::CartesianPath;
+
+/// Most polygon sides [`min_polygon_sides`] counts (an area tolerance of about 3e-19).
+pub const MAX_POLYGON_SIDES: usize = 1 << 30;
+
+/// 1 − A(N-gon)/A(circle) = 1 − sin x / x with x = 2π/N: the relative area a regular N-gon
+/// inscribed in a circle misses (eq 17: 2π(1 − E) = N sin(2π/N)). Accurate to the last digits
+/// for large N, where the difference cancels (a series in x² below x = 0.1).
+#[must_use]
+pub fn polygon_area_error(sides: usize) -> f64 {
+    let x = TAU / sides as f64;
+    if x < 0.1 {
+        // 1 − sin x / x = x²/6 − x⁴/120 + x⁶/5040 − x⁸/362880 + …; the next term is below
+        // x¹⁰/4e7 < 3e-17 of the first.
+        let y = x * x;
+        y * (1.0 / 6.0 - y * (1.0 / 120.0 - y * (1.0 / 5040.0 - y / 362_880.0)))
+    } else {
+        1.0 - x.sin() / x
+    }
+}
+
+/// N*: the fewest sides (at least 3) of a regular polygon whose area misses its circle's by
+/// at most `eps` (eq 17). θ* = π/N* is then the angle between the tangent at a vertex and
+/// the side leaving it.
+///
+/// ```
+/// use knotpath_cartesian::min_polygon_sides;
+/// assert_eq!(min_polygon_sides(0.01)?, 26);
+/// assert_eq!(min_polygon_sides(0.9)?, 3); // a triangle already misses only 59 %
+/// # Ok::<(), knotpath_cartesian::CartesianError>(())
+/// ```
+///
+/// # Errors
+/// `eps` not finite or outside (0, 1); [`CartesianError::TooManySides`] when more than
+/// [`MAX_POLYGON_SIDES`] would be needed.
+pub fn min_polygon_sides(eps: f64) -> Result<usize, CartesianError> {
+    finite("polygon area tolerance", eps)?;
+    if !(eps > 0.0 && eps < 1.0) {
+        return Err(CartesianError::OutOfRange {
+            name: "polygon area tolerance",
+            requirement: "in (0, 1)",
+            value: eps,
+        });
+    }
+    // Leading order: (2π/N)²/6 = eps.
+    let estimate = TAU / (6.0 * eps).sqrt();
+    if estimate > MAX_POLYGON_SIDES as f64 {
+        return Err(CartesianError::TooManySides {
+            eps,
+            max: MAX_POLYGON_SIDES,
+        });
+    }
+    let mut n = (estimate as usize).max(3);
+    // The error falls strictly with N; walk to the boundary (a step or two from the estimate).
+    while n > 3 && polygon_area_error(n - 1) <= eps {
+        n -= 1;
+    }
+    while polygon_area_error(n) > eps {
+        n += 1;
+    }
+    Ok(n)
+}
+
+/// One line segment of the polygon approximating a path segment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LineSegment {
+    /// Time of its first endpoint, s.
+    pub start: f64,
+    /// Time of its last endpoint, s.
+    pub end: f64,
+    /// The path segment it belongs to (index into the report's segments).
+    pub segment: usize,
+    /// θ: its angle to the path's tangent at `start`, rad.
+    pub angle: f64,
+    /// Iterations of the line search.
+    pub iterations: usize,
+    /// Whether the search hit its cap (the line is the longest found below θ*).
+    pub capped: bool,
+}
+
+/// θ = acos(T·L), computed as atan2(|T × L|, T·L) (the same angle, accurate for short
+/// chords where acos loses half its digits). A chord of zero length after a positive time
+/// (the path came back to its start) counts as π: too long.
+fn chord_angle(tangent: &Unit<Vector3<f64>>, chord: &Vector3<f64>) -> f64 {
+    if chord.norm() == 0.0 {
+        return PI;
+    }
+    tangent.cross(chord).norm().atan2(tangent.dot(chord))
+}
+
+/// Approximates the path segment [start, end] by line segments (section 3.3 with the
+/// corrected iteration of section 4.4, item 1), appending them to `lines`.
+///
+/// For each line from T0: θ* − θ within ±ε2 accepts Tf; θ below the band (the chord is too
+/// short) steps forward, Tf + (Tf − T0)/df, up to the segment's end, where the line is
+/// accepted; θ above the band (too long) steps back to T0 + (Tf − T0)/df. The thesis prints
+/// the two branches with their signs exchanged; with θ = acos(T·L) growing with Tf (the
+/// tangent–chord angle is half the arc's turn) only this assignment converges (docs/errata.md).
+///
+/// The thesis's steps can cycle (forward to the segment's end, back by half, forward by half
+/// again, …). A safeguard keeps the bracket of the longest Tf found too short and the shortest
+/// found too long; a step that would leave it bisects it instead, so the search converges
+/// wherever θ grows with Tf. The cap catches the rest.
+pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
+    path: &P,
+    segment: (usize, f64, f64),
+    target_angle: f64,
+    band: f64,
+    divisor: f64,
+    max_iterations: usize,
+    lines: &mut Vec<LineSegment>,
+) -> Result<(), CartesianError> {
+    let (index, start, end) = segment;
+    let mut t0 = start;
+    while t0 < end {
+        let tangent = match path.tangent(t0) {
+            Ok(tangent) => tangent,
+            // A path that does not move here has no direction to turn: one line to the end.
+            Err(CartesianError::Stationary { .. }) => {
+                lines.push(LineSegment {
+                    start: t0,
+                    end,
+                    segment: index,
+                    angle: 0.0,
+                    iterations: 0,
+                    capped: false,
+                });
+                return Ok(());
+            }
+            Err(e) => return Err(e),
+        };
+        let p0 = path.position(t0);
+        let mut tf = end;
+        let mut iterations = 0;
+        // The bracket found so far: the longest Tf with θ below the band (with its θ, kept
+        // for the cap) and the shortest above it.
+        let mut short: Option<(f64, f64)> = None;
+        let mut long = f64::INFINITY;
+        let line = loop {
+            iterations += 1;
+            let angle = chord_angle(&tangent, &(path.position(tf) - p0));
+            let gap = target_angle - angle;
+            if gap.abs() < band || (gap > 0.0 && tf == end) {
+                break (tf, angle, false);
+            }
+            if gap > 0.0 {
+                short = Some((tf, angle));
+            } else {
+                long = tf;
+            }
+            if iterations >= max_iterations {
+                let (t, a) = short.unwrap_or((tf, angle));
+                break (t, a, true);
+            }
+            let lower = short.map_or(t0, |(t, _)| t);
+            let next = if gap > 0.0 {
+                // Forward, but not onto or past a Tf already known to be too long.
+                let step = (tf + (tf - t0) / divisor).min(end);
+                if step >= long {
+                    0.5 * (tf + long)
+                } else {
+                    step
+                }
+            } else {
+                // Back, but not onto or before a Tf already known to be too short.
+                let step = t0 + (tf - t0) / divisor;
+                if step <= lower {
+                    0.5 * (lower + tf)
+                } else {
+                    step
+                }
+            };
+            if next <= t0 || next == tf {
+                // Below the resolution of the time axis: keep what there is.
+                break (tf, angle, false);
+            }
+            tf = next;
+        };
+        let (tf, angle, capped) = line;
+        lines.push(LineSegment {
+            start: t0,
+            end: tf,
+            segment: index,
+            angle,
+            iterations,
+            capped,
+        });
+        t0 = tf;
+    }
+    Ok(())
+}

@@ -1,0 +1,86 @@
+//! The thesis's section 3.2: the division of a path into segments of nearly constant
+//! curvature, with the thesis's fix to step 3.
+
+use crate::error::CartesianError;
+use crate::path::CartesianPath;
+
+/// A piece of the path over which the curvature changes by at most ε1 (as sampled).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathSegment {
+    /// Tsi, s.
+    pub start: f64,
+    /// Tgi, s.
+    pub end: f64,
+    /// κ(Tsi), 1/m.
+    pub curvature: f64,
+}
+
+/// Divides `path` into segments (section 3.2, steps 1 to 5).
+///
+/// With δt = (Tg − Ts)/df and δt′ = δt/df: from T0, step 2 advances Tf = T0 + nδt until
+/// |κ(T0) − κ(Tf)| > ε1 (eq 18) or Tf reaches Tg (then the last segment ends at Tg, where
+/// κ is never evaluated, so a cusp at the path's end does no harm); step 3 comes back,
+/// Tf′ = Tf − mδt′, until |κ(T0) − κ(Tf′)| < ε1 (eq 20). The thesis's fix: the backward
+/// search stops at T0, and if it gets there, the segment ends at the original Tf. Every
+/// segment is a whole number of δt′ long, at least one, so there are at most df² segments;
+/// times are computed as T0 + k·δt′ from integers, so they do not drift.
+///
+/// # Errors
+/// A curvature that cannot be evaluated where the algorithm needs it (a stationary point
+/// inside the path), naming its time.
+pub fn segment_by_curvature<P: CartesianPath + ?Sized>(
+    path: &P,
+    curvature_tolerance: f64,
+    divisor: u32,
+) -> Result<Vec<PathSegment>, CartesianError> {
+    let (ts, tg) = (path.start_time(), path.end_time());
+    let df = u64::from(divisor.max(2));
+    // Steps of δt′; δt = df steps; the path is df² steps long.
+    let total = df * df;
+    let small = (tg - ts) / total as f64;
+    let at = |k: u64| {
+        if k >= total {
+            tg
+        } else {
+            ts + k as f64 * small
+        }
+    };
+    let mut segments = Vec::new();
+    let mut k0 = 0_u64;
+    while k0 < total {
+        let t0 = at(k0);
+        let kappa0 = path.curvature(t0)?;
+        // Step 2: forward in steps of δt.
+        let mut kf = k0 + df;
+        let exceeded = loop {
+            if kf >= total {
+                break false;
+            }
+            if (kappa0 - path.curvature(at(kf))?).abs() > curvature_tolerance {
+                break true;
+            }
+            kf += df;
+        };
+        if !exceeded {
+            segments.push(PathSegment {
+                start: t0,
+                end: tg,
+                curvature: kappa0,
+            });
+            break;
+        }
+        // Step 3, with the fix: back in steps of δt′, never to T0 itself.
+        let mut kb = kf - 1;
+        while kb > k0 && (kappa0 - path.curvature(at(kb))?).abs() >= curvature_tolerance {
+            kb -= 1;
+        }
+        let end = if kb > k0 { kb } else { kf };
+        segments.push(PathSegment {
+            start: t0,
+            end: at(end),
+            curvature: kappa0,
+        });
+        k0 = end;
+    }
+    Ok(segments)
+}

@@ -1,0 +1,109 @@
+//! How a path pose becomes an arm's inverse-kinematics target, and how far a reached target
+//! is from a pose.
+
+use nalgebra::{Isometry3, Point2, Point3};
+
+use crate::error::CartesianError;
+
+/// Heights |z| up to this (metres) count as the plane z = 0 of a planar arm: rounding residue
+/// of a path computed in 3D.
+pub const PLANE_TOLERANCE: f64 = 1e-9;
+
+/// How far a reached pose is from the desired one.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Deviation {
+    /// Euclidean distance of the positions, metres.
+    pub position: f64,
+    /// Angle of the rotation between the orientations, rad (0 for arms that do not control
+    /// orientation).
+    pub orientation: f64,
+}
+
+impl Deviation {
+    /// The larger of each component.
+    #[must_use]
+    pub fn max(self, other: Self) -> Self {
+        Self {
+            position: self.position.max(other.position),
+            orientation: self.orientation.max(other.orientation),
+        }
+    }
+
+    /// Whether both components are within the bounds (inclusive).
+    #[must_use]
+    pub fn within(&self, position: f64, orientation: f64) -> bool {
+        self.position <= position && self.orientation <= orientation
+    }
+}
+
+/// An arm's inverse-kinematics target as the Cartesian crate sees it: built from a path pose,
+/// compared with one. Implemented for the targets of the kinematics crate's arms: a full pose
+/// (`Isometry3`, the PUMA 560), a point in space (`Point3`, the SIR-1) and a point in the
+/// plane (`Point2`, the planar 2R).
+///
+/// The deviation is frame-invariant: the Euclidean distance and the rotation angle (the
+/// thesis sums absolute differences of coordinates and of orientation angles instead; that
+/// sum depends on the frame and wraps at ±π).
+pub trait TaskTarget: Sized {
+    /// Whether the target fixes the orientation.
+    const ORIENTED: bool;
+
+    /// The target for a path pose at `time`.
+    ///
+    /// # Errors
+    /// [`CartesianError::OffPlane`] for a planar target off z = 0.
+    fn from_pose(pose: &Isometry3<f64>, time: f64) -> Result<Self, CartesianError>;
+
+    /// How far this (reached) target is from `pose`.
+    fn deviation(&self, pose: &Isometry3<f64>) -> Deviation;
+}
+
+impl TaskTarget for Isometry3<f64> {
+    const ORIENTED: bool = true;
+
+    fn from_pose(pose: &Isometry3<f64>, _time: f64) -> Result<Self, CartesianError> {
+        Ok(*pose)
+    }
+
+    fn deviation(&self, pose: &Isometry3<f64>) -> Deviation {
+        Deviation {
+            position: (self.translation.vector - pose.translation.vector).norm(),
+            orientation: self.rotation.angle_to(&pose.rotation),
+        }
+    }
+}
+
+impl TaskTarget for Point3<f64> {
+    const ORIENTED: bool = false;
+
+    fn from_pose(pose: &Isometry3<f64>, _time: f64) -> Result<Self, CartesianError> {
+        Ok(Point3::from(pose.translation.vector))
+    }
+
+    fn deviation(&self, pose: &Isometry3<f64>) -> Deviation {
+        Deviation {
+            position: (self.coords - pose.translation.vector).norm(),
+            orientation: 0.0,
+        }
+    }
+}
+
+impl TaskTarget for Point2<f64> {
+    const ORIENTED: bool = false;
+
+    fn from_pose(pose: &Isometry3<f64>, time: f64) -> Result<Self, CartesianError> {
+        let p = pose.translation.vector;
+        if p.z.abs() > PLANE_TOLERANCE {
+            return Err(CartesianError::OffPlane { time, z: p.z });
+        }
+        Ok(Point2::new(p.x, p.y))
+    }
+
+    fn deviation(&self, pose: &Isometry3<f64>) -> Deviation {
+        let p = pose.translation.vector;
+        Deviation {
+            position: (self.x - p.x).hypot(self.y - p.y),
+            orientation: 0.0,
+        }
+    }
+}
