@@ -16,35 +16,36 @@ fn whole(c: &mut Criterion) {
     let arm = thesis_arm();
     let path = ThesisCycloid::thesis();
     let mut g = c.benchmark_group("thesis cycloid, whole approximation");
+    let default = Settings::default();
     for (name, check, search, samples) in [
         (
-            "midpoint check (the thesis), 1 dense sample",
+            "the thesis's procedure (midpoint check; 7 dense samples reported)",
+            KnotCheck::Midpoint,
+            KnotSearch::Bisection,
+            default.dense_samples,
+        ),
+        (
+            "the thesis's procedure, 1 dense sample reported",
             KnotCheck::Midpoint,
             KnotSearch::Bisection,
             1,
         ),
         (
-            "midpoint check (the thesis)",
-            KnotCheck::Midpoint,
-            KnotSearch::Bisection,
-            15,
-        ),
-        (
-            "dense check, 7 samples",
+            "dense check (the default settings)",
             KnotCheck::Dense,
             KnotSearch::Bisection,
-            7,
-        ),
-        (
-            "dense check (default)",
-            KnotCheck::Dense,
-            KnotSearch::Bisection,
-            15,
+            default.dense_samples,
         ),
         (
             "dense check, scaled search",
             KnotCheck::Dense,
             KnotSearch::Scaled,
+            default.dense_samples,
+        ),
+        (
+            "dense check, 15 samples",
+            KnotCheck::Dense,
+            KnotSearch::Bisection,
             15,
         ),
     ] {
@@ -52,7 +53,7 @@ fn whole(c: &mut Criterion) {
             check,
             search,
             dense_samples: samples,
-            ..Settings::default()
+            ..default
         };
         g.bench_function(name, |b| {
             b.iter(|| {

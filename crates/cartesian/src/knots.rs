@@ -342,3 +342,21 @@ pub(crate) fn unwrap_near(near: &[f64], joints: &mut [f64], limits: &[JointLimit
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unwrap_moves_by_whole_turns_inside_the_limits() {
+        let limits = [JointLimits::new(-10.0, 10.0), JointLimits::FULL_TURN];
+        let mut q = [3.0 - TAU, 3.1];
+        unwrap_near(&[3.1, -3.1], &mut q, &limits);
+        // Joint 0 comes back next to 3.1; joint 1 would leave [−π, π] and stays.
+        assert!((q[0] - 3.0).abs() < 1e-15);
+        assert_eq!(q[1], 3.1);
+        let mut r = [0.5, 0.2];
+        unwrap_near(&[0.4, 0.1], &mut r, &limits);
+        assert_eq!(r, [0.5, 0.2]);
+    }
+}

@@ -1,7 +1,7 @@
 //! A straight line between two poses, travelled with any time law.
 
 use knotpath_profiles::Profile;
-use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::error::{CartesianError, finite};
 use crate::law::Fraction;
@@ -102,6 +102,15 @@ impl<L: Profile> CartesianPath for LinePath<L> {
         let f = self.fraction.at(t).value;
         // q0·(q0⁻¹q1)^λ: the shortest rotation, a fixed axis, the angle scaled by λ.
         self.start.rotation * self.turn.powf(f)
+    }
+
+    /// The pose, with the time law evaluated once.
+    fn pose(&self, t: f64) -> Isometry3<f64> {
+        let f = self.fraction.at(t).value;
+        Isometry3::from_parts(
+            Translation3::from(self.start.translation.vector + f * self.displacement),
+            self.start.rotation * self.turn.powf(f),
+        )
     }
 
     /// Zero: a straight line does not turn, whether or not its time law is at rest.

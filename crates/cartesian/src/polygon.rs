@@ -198,3 +198,72 @@ pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ThesisCycloid;
+
+    /// θ(T0, Tf) on the thesis cycloid.
+    fn angle(t0: f64, tf: f64) -> f64 {
+        let path = ThesisCycloid::with_scale(1.0, 0.0, 1.0).expect("valid");
+        let tangent = path.tangent(t0).expect("moving");
+        chord_angle(&tangent, &(path.position(tf) - path.position(t0)))
+    }
+
+    #[test]
+    fn chord_angle_on_the_cycloid() {
+        // mpmath, 40 digits: acos(T(T0)·L(T0, Tf)) for the cycloid (independent of scale).
+        let table = [
+            (0.01, 0.02, 0.017452056008199686369),
+            (0.01, 0.5, 0.97291002875260807632),
+            (0.01, 1.0, 1.5396944582393874437),
+            (0.25, 0.5, 0.41442380057704105021),
+            (0.5, 1.0, (2.0 / PI).atan()),
+            (0.95, 1.0, 0.052398201939558403985),
+        ];
+        for (t0, tf, expected) in table {
+            let a = angle(t0, tf);
+            assert!(
+                (a - expected).abs() <= 1e-14 * expected.max(1.0),
+                "{t0}, {tf}: {a}"
+            );
+        }
+        // θ grows with Tf (so a θ above θ* calls for a shorter chord, not a longer one).
+        for k in 0..20 {
+            let t0 = 0.01 + 0.045 * f64::from(k);
+            let mut previous = 0.0;
+            for j in 1..=50 {
+                let tf = t0 + (1.0 - t0) * f64::from(j) / 50.0;
+                let a = angle(t0, tf);
+                assert!(a > previous, "θ({t0}, {tf}) = {a} ≤ {previous}");
+                previous = a;
+            }
+        }
+    }
+
+    #[test]
+    fn a_chord_back_to_the_start_is_too_long() {
+        let tangent = Vector3::x_axis();
+        assert_eq!(chord_angle(&tangent, &Vector3::zeros()), PI);
+    }
+
+    #[test]
+    fn area_error_series_meets_the_direct_formula() {
+        // At x = 2π/N just below and above 0.1 the two branches agree to rounding.
+        let n = (TAU / 0.1).ceil() as usize; // x just below 0.1: the series
+        for sides in [n - 1, n] {
+            let x = TAU / sides as f64;
+            let direct = 1.0 - x.sin() / x;
+            let value = polygon_area_error(sides);
+            assert!(
+                (value - direct).abs() <= 1e-15,
+                "{sides}: {value} vs {direct}"
+            );
+        }
+        // Monotone in N, as min_polygon_sides assumes.
+        for sides in 3..5000 {
+            assert!(polygon_area_error(sides + 1) < polygon_area_error(sides));
+        }
+    }
+}

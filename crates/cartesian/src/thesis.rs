@@ -5,12 +5,10 @@
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
-use knotpath_kinematics::{
-    Elbow, Puma560, Puma560Configuration, Puma560Dimensions, Shoulder, Wrist,
-};
+use knotpath_kinematics::{Elbow, Puma560, Puma560Configuration, Shoulder, Wrist};
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 
-use crate::error::{CartesianError, finite, interval, positive};
+use crate::error::{CartesianError, interval, positive};
 use crate::options::Tolerances;
 use crate::path::{CartesianPath, PathState, clamp_time};
 
@@ -58,11 +56,7 @@ pub const THESIS_TOLERANCES: Tolerances = Tolerances {
 /// plots (θ1 ≈ −3 rad; the real arm's limits would map it to θ1 + 2π).
 #[must_use]
 pub fn thesis_arm() -> Puma560 {
-    // The standard dimensions are valid by construction (a unit test checks it).
-    match Puma560::new(Puma560Dimensions::standard()) {
-        Ok(arm) => arm,
-        Err(_) => Puma560::standard(),
-    }
+    Puma560::standard().with_one_turn_limits()
 }
 
 /// The cycloid of the thesis's section 4.3.1, placed so that it starts at H(Ts):
@@ -117,7 +111,6 @@ impl ThesisCycloid {
     pub fn with_scale(scale: f64, start_time: f64, end_time: f64) -> Result<Self, CartesianError> {
         positive("cycloid scale", scale)?;
         interval("cycloid", start_time, end_time)?;
-        finite("cycloid start", start_time)?;
         let [phi, theta, psi] = THESIS_START_ANGLES;
         Ok(Self::build(
             scale,
@@ -207,5 +200,37 @@ impl CartesianPath for ThesisCycloid {
 
     fn orientation(&self, t: f64) -> UnitQuaternion<f64> {
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), self.phi(t)) * self.fixed
+    }
+
+    /// P(t) alone, without the derivatives.
+    fn position(&self, t: f64) -> Point3<f64> {
+        let theta = TAU * clamp_time(t, self.start_time, self.end_time);
+        let half = (0.5 * theta).sin();
+        let c = Vector3::new(theta - theta.sin(), 2.0 * half * half, 0.0);
+        Point3::from(self.origin + self.scale * c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn position_alone_is_the_state_position() {
+        let path = ThesisCycloid::thesis();
+        for k in 0..=100 {
+            let t = 0.01 + 0.0099 * f64::from(k);
+            let a = path.position(t);
+            let b = path.state(t).position;
+            assert!((a - b).norm() <= 1e-18, "{t}");
+        }
+    }
+
+    #[test]
+    fn thesis_arm_has_one_turn_limits() {
+        let arm = thesis_arm();
+        for l in knotpath_kinematics::Arm::limits(&arm) {
+            assert_eq!(*l, knotpath_kinematics::JointLimits::FULL_TURN);
+        }
     }
 }

@@ -223,6 +223,14 @@ impl Puma560 {
         Ok(self)
     }
 
+    /// The same arm with every joint limited to one turn, [−π, π] (what [`Puma560::new`]
+    /// gives): joint angles come out as principal values.
+    #[must_use]
+    pub fn with_one_turn_limits(mut self) -> Self {
+        self.limits = [JointLimits::FULL_TURN; 6];
+        self
+    }
+
     /// The dimensions.
     #[must_use]
     pub fn dimensions(&self) -> &Puma560Dimensions {
