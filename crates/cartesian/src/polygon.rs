@@ -200,6 +200,8 @@ pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
 }
 
 #[cfg(test)]
+// Reference values are quoted with every digit the independent computation gave.
+#[allow(clippy::excessive_precision)]
 mod tests {
     use super::*;
     use crate::ThesisCycloid;
