@@ -1,80 +1,70 @@
 //! The thesis's case (section 4.3): the PUMA 560, righty / elbow up / flip, follows the
-//! cycloid of section 4.3.1. Prints the report and the knot table.
+//! cycloid of section 4.3.1. Prints the report of the thesis's procedure and of the default
+//! (dense check), and the knot table.
 //!
 //! `cargo run --release -p knotpath-cartesian --example thesis_cycloid`
 
 use knotpath_cartesian::{
-    KnotCheck, KnotSearch, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid,
-    approximate, thesis_arm,
+    KnotCheck, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate,
+    thesis_arm,
 };
 
 fn main() -> Result<(), knotpath_cartesian::CartesianError> {
     let path = ThesisCycloid::thesis();
-    for (check, search) in [
-        (KnotCheck::Midpoint, KnotSearch::Bisection),
-        (KnotCheck::Dense, KnotSearch::Bisection),
-        (KnotCheck::Dense, KnotSearch::Scaled),
-    ] {
+    let arm = thesis_arm();
+    for check in [KnotCheck::Midpoint, KnotCheck::Dense] {
         let settings = Settings {
             check,
-            search,
             ..Settings::default()
         };
         let plan = approximate(
-            &thesis_arm(),
+            &arm,
             THESIS_CONFIGURATION,
             &path,
             &THESIS_TOLERANCES,
             &settings,
         )?;
         let r = &plan.report;
-        println!("check {check:?}, search {search:?}");
-        println!(
-            "  segments {:?}",
-            r.segments
-                .iter()
-                .map(|s| (s.start, s.end))
-                .collect::<Vec<_>>()
-        );
-        println!("  N* {} theta* {:.6}", r.sides, r.target_angle);
-        println!("  lines {} (capped {})", r.lines.len(), r.capped_lines());
-        for l in &r.lines {
+        println!("{check:?} check");
+        println!("  N* = {}, θ* = {:.6} rad", r.sides, r.target_angle);
+        for s in &r.segments {
             println!(
-                "    {:.6}..{:.6} angle {:.6} it {}",
-                l.start, l.end, l.angle, l.iterations
+                "  segment {:.6} .. {:.6} s, κ(start) = {:.1} 1/m",
+                s.start, s.end, s.curvature
             );
         }
         println!(
-            "  knots: midpoint procedure {}, final {}",
+            "  {} line segments ({} capped)",
+            r.lines.len(),
+            r.capped_lines()
+        );
+        println!(
+            "  knots: {} from the midpoint procedure, {} in the end",
             r.midpoint_knots, r.knots
         );
         println!(
-            "  midpoint deviation {:.3e} m {:.3e} rad; dense {:.3e} m at t={:.5}, {:.3e} rad at t={:.5}",
-            r.midpoint.position,
-            r.midpoint.orientation,
-            r.dense.position,
-            r.dense.position_time,
-            r.dense.orientation,
-            r.dense.orientation_time
+            "  midpoint deviation {:.3e} m, {:.3e} rad",
+            r.midpoint.position, r.midpoint.orientation
         );
-        println!("  unmet {:?}", r.unmet);
-        let q1 = plan.joint(0);
-        let (lo, hi) = q1
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(a, b), &q| (a.min(q), b.max(q)));
-        println!("  joint 1 range {lo:.4} .. {hi:.4}");
-        let n = knotpath_cartesian::uniform_intervals_for(
-            &thesis_arm(),
-            THESIS_CONFIGURATION,
-            &path,
-            r.dense.deviation(),
-            settings.dense_samples,
-            1000,
-        )?;
         println!(
-            "  uniform intervals for the same dense deviation: {n:?} (adaptive {})",
-            r.knots - 1
+            "  dense deviation    {:.3e} m at t = {:.5} s, {:.3e} rad at t = {:.5} s",
+            r.dense.position, r.dense.position_time, r.dense.orientation, r.dense.orientation_time
         );
+        if check == KnotCheck::Dense {
+            println!("  knot table (t s; position mm; joints rad):");
+            for k in &plan.knots {
+                let p = k.pose.translation.vector * 1e3;
+                let q: Vec<String> = k.joints.iter().map(|q| format!("{q:8.5}")).collect();
+                println!(
+                    "    {:.6}  ({:.4}, {:.4}, {:.4})  [{}]",
+                    k.time,
+                    p.x,
+                    p.y,
+                    p.z,
+                    q.join(" ")
+                );
+            }
+        }
     }
     Ok(())
 }

@@ -60,9 +60,3 @@ pub use quartic::{PseudoKnot, QUARTIC_MIN_KNOTS, QuarticMethod, QuarticSegment, 
 pub use quintic::{QUINTIC_MIN_KNOTS, QuinticSpline};
 pub use stability::{GROWTH_RATIO_THRESHOLD, Stability, error_map, growth_factor};
 pub use tracking_error::TrackingError;
-
-/// The README's Rust blocks, compiled and run as doc tests: they use this crate, the profiles
-/// and the kinematics (a dev-dependency); the facade will take them over.
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeDoctests;

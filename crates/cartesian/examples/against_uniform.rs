@@ -1,0 +1,81 @@
+//! Knot counts of the adaptive approximation against uniform sampling at the same measured
+//! maximum deviation (dense, 7 samples per interval), for the thesis cycloid on the PUMA 560
+//! and for two lines joined by a short corner transition on the 2R.
+//!
+//! `cargo run --release -p knotpath-cartesian --example against_uniform`
+
+use knotpath_cartesian::{
+    CartesianError, CartesianPath, CornerPath, KnotSearch, Settings, THESIS_CONFIGURATION,
+    THESIS_TOLERANCES, TaskTarget, ThesisCycloid, Tolerances, approximate, thesis_arm,
+    uniform_intervals_for,
+};
+use knotpath_kinematics::{Arm, Elbow, Planar2R};
+use nalgebra::{Point3, UnitQuaternion};
+
+fn compare<A, P>(
+    name: &str,
+    arm: &A,
+    configuration: A::Configuration,
+    path: &P,
+    tolerances: &Tolerances,
+) -> Result<(), CartesianError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+    P: CartesianPath,
+{
+    for search in [KnotSearch::Bisection, KnotSearch::Scaled] {
+        let settings = Settings {
+            search,
+            ..Settings::default()
+        };
+        let plan = approximate(arm, configuration, path, tolerances, &settings)?;
+        let adaptive = plan.knots.len() - 1;
+        let bound = plan.report.dense.deviation();
+        let uniform = uniform_intervals_for(
+            arm,
+            configuration,
+            path,
+            bound,
+            settings.dense_samples,
+            5000,
+        )?;
+        match uniform {
+            Some(n) => println!(
+                "{name}, {search:?}: {adaptive} adaptive intervals, {n} uniform ({:.2}) for {:.3e} m",
+                adaptive as f64 / n as f64,
+                bound.position
+            ),
+            None => {
+                println!("{name}, {search:?}: {adaptive} adaptive; uniform needs more than 5000")
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    compare(
+        "thesis cycloid",
+        &thesis_arm(),
+        THESIS_CONFIGURATION,
+        &ThesisCycloid::thesis(),
+        &THESIS_TOLERANCES,
+    )?;
+    let points = [
+        Point3::new(0.35, -0.1, 0.0),
+        Point3::new(0.35, 0.2, 0.0),
+        Point3::new(0.05, 0.3, 0.0),
+    ];
+    let corner = CornerPath::new(&points, &[0.0, 1.0, 2.0], 0.02, UnitQuaternion::identity())?;
+    let tolerances = Tolerances {
+        curvature: 1.0,
+        polygon_area: 0.01,
+        angle: 0.01,
+        position: 1e-4,
+        orientation: 1.0,
+    };
+    let arm = Planar2R::new(0.25, 0.25)?;
+    compare("2R corner path", &arm, Elbow::Down, &corner, &tolerances)?;
+    Ok(())
+}
