@@ -114,13 +114,14 @@ pub trait CartesianPath {
         } else {
             state.velocity
         };
-        Unit::try_new(direction, 0.0)
-            .filter(|u| u.iter().all(|c| c.is_finite()))
-            .ok_or(CartesianError::Stationary {
-                time: t,
-                speed,
-                what: "the tangent",
-            })
+        if !direction.iter().all(|c| c.is_finite()) {
+            return Err(CartesianError::NonFinitePath { time: t });
+        }
+        Unit::try_new(direction, 0.0).ok_or(CartesianError::Stationary {
+            time: t,
+            speed,
+            what: "the tangent",
+        })
     }
 
     /// This path's position with the orientation of `orientation` (evaluated at the same

@@ -1,7 +1,7 @@
 //! The thesis's section 3.2: the division of a path into segments of nearly constant
 //! curvature, with the thesis's fix to step 3.
 
-use crate::error::CartesianError;
+use crate::error::{CartesianError, interval, positive};
 use crate::path::CartesianPath;
 
 /// A piece of the path over which the curvature changes by at most ε1 (as sampled).
@@ -26,15 +26,25 @@ pub struct PathSegment {
 /// times are computed as T0 + k·δt′ from integers, so they do not drift.
 ///
 /// # Errors
-/// A curvature that cannot be evaluated where the algorithm needs it (a stationary point
-/// inside the path), naming its time.
+/// A non-positive or non-finite tolerance, a divisor below 2, an empty path interval; a
+/// curvature that cannot be evaluated where the algorithm needs it (a stationary point inside
+/// the path), naming its time.
 pub fn segment_by_curvature<P: CartesianPath + ?Sized>(
     path: &P,
     curvature_tolerance: f64,
     divisor: u32,
 ) -> Result<Vec<PathSegment>, CartesianError> {
+    positive("curvature tolerance", curvature_tolerance)?;
+    if divisor < 2 {
+        return Err(CartesianError::OutOfRange {
+            name: "divisor df",
+            requirement: "at least 2",
+            value: f64::from(divisor),
+        });
+    }
     let (ts, tg) = (path.start_time(), path.end_time());
-    let df = u64::from(divisor.max(2));
+    interval("path", ts, tg)?;
+    let df = u64::from(divisor);
     // Steps of δt′; δt = df steps; the path is df² steps long.
     let total = df * df;
     let small = (tg - ts) / total as f64;

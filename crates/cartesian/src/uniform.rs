@@ -61,22 +61,31 @@ where
 }
 
 /// The largest deviation of the joint-space lines between `knots` from `path`, sampled at
-/// `samples` interior instants of every interval.
-#[must_use]
+/// `samples` interior instants k/(samples + 1) of every interval.
+///
+/// # Errors
+/// Zero samples.
 pub fn dense_deviation<A, P>(
     arm: &A,
     path: &P,
     knots: &[Knot<A::Joints>],
     samples: usize,
-) -> DeviationReport
+) -> Result<DeviationReport, CartesianError>
 where
     A: Arm,
     A::Target: TaskTarget,
     P: CartesianPath + ?Sized,
 {
-    problem(arm, A::Configuration::default(), path)
+    if samples == 0 {
+        return Err(CartesianError::TooFew {
+            name: "dense samples",
+            needed: 1,
+            given: 0,
+        });
+    }
+    Ok(problem(arm, A::Configuration::default(), path)
         .measure(knots, samples)
-        .dense
+        .dense)
 }
 
 /// The fewest uniform intervals (up to `max_intervals`) whose dense deviation is within
@@ -84,7 +93,7 @@ where
 /// even `max_intervals` do not suffice.
 ///
 /// # Errors
-/// As [`uniform_knots`].
+/// As [`uniform_knots`] and [`dense_deviation`].
 pub fn uniform_intervals_for<A, P>(
     arm: &A,
     configuration: A::Configuration,
@@ -100,7 +109,7 @@ where
 {
     for n in 1..=max_intervals {
         let knots = uniform_knots(arm, configuration, path, n)?;
-        let d = dense_deviation(arm, path, &knots, samples).deviation();
+        let d = dense_deviation(arm, path, &knots, samples)?.deviation();
         if d.within(bound.position, bound.orientation) {
             return Ok(Some(n));
         }

@@ -124,6 +124,15 @@ fn segmentation_of_constant_curvature_is_one_segment() {
     let segments = segment_by_curvature(&path, 1e-9, 4).expect("moving");
     assert_eq!(segments.len(), 1);
     close(segments[0].curvature, 5.0, 1e-14);
+    // Bad tolerances and divisors are errors, not clamped.
+    assert!(matches!(
+        segment_by_curvature(&path, 0.0, 2),
+        Err(CartesianError::NotPositive { value, .. }) if value == 0.0
+    ));
+    assert!(matches!(
+        segment_by_curvature(&path, 1.0, 1),
+        Err(CartesianError::OutOfRange { value, .. }) if value == 1.0
+    ));
     // A stationary point inside the path is an error naming its time.
     let start_at_cusp = ThesisCycloid::with_scale(1e-3, 0.0, 1.0).expect("valid");
     let err = segment_by_curvature(&start_at_cusp, 50.0, 2).expect_err("cusp at t = 0");

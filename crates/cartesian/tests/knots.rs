@@ -178,7 +178,7 @@ fn thesis_cycloid_dense_check_meets_the_bounds() {
         assert!(r.dense.orientation <= t.orientation);
         // An independent re-measure at 101 instants per interval: the bound holds there too,
         // to within 1 % (the check samples 7 instants per interval).
-        let fine = dense_deviation(&arm, &path, &plan.knots, 101);
+        let fine = dense_deviation(&arm, &path, &plan.knots, 101).expect("samples");
         assert!(fine.position <= 1.01 * t.position, "{fine:?}");
         assert!(fine.orientation <= 1.01 * t.orientation);
     }
@@ -598,6 +598,28 @@ fn errors_along_a_path_name_their_time() {
     )
     .expect_err("empty");
     assert!(matches!(err, CartesianError::OutOfRange { .. }));
+}
+
+#[test]
+fn dense_deviation_needs_a_sample() {
+    let arm = thesis_arm();
+    let path = ThesisCycloid::thesis();
+    let plan = approximate(
+        &arm,
+        THESIS_CONFIGURATION,
+        &path,
+        &THESIS_TOLERANCES,
+        &Settings::default(),
+    )
+    .expect("reachable");
+    assert!(matches!(
+        dense_deviation(&arm, &path, &plan.knots, 0),
+        Err(CartesianError::TooFew { given: 0, .. })
+    ));
+    // The same samples as the report's give the report's figure.
+    let again = dense_deviation(&arm, &path, &plan.knots, 7).expect("samples");
+    assert_eq!(again.position, plan.report.dense.position);
+    assert_eq!(again.samples, plan.report.dense.samples);
 }
 
 #[test]
