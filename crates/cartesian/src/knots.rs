@@ -39,12 +39,14 @@ pub struct DeviationReport {
 }
 
 impl DeviationReport {
+    /// Takes a sample; a NaN deviation (the path not finite there) sticks as the maximum, at
+    /// its time, so that it is reported rather than dropped.
     fn record(&mut self, t: f64, d: Deviation) {
-        if d.position > self.position {
+        if bigger(d.position, self.position) {
             self.position = d.position;
             self.position_time = t;
         }
-        if d.orientation > self.orientation {
+        if bigger(d.orientation, self.orientation) {
             self.orientation = d.orientation;
             self.orientation_time = t;
         }
@@ -252,6 +254,7 @@ where
                     if !self.within(worst) {
                         unmet.push((left.time, right.time));
                     }
+                    self.check_jump(&left, &right)?;
                     report.dense.merge(&trial.dense);
                     report.midpoint.merge(&trial.midpoint);
                     pending.pop();
@@ -305,16 +308,21 @@ where
 
 impl DeviationReport {
     fn merge(&mut self, other: &Self) {
-        if other.position > self.position {
+        if bigger(other.position, self.position) {
             self.position = other.position;
             self.position_time = other.position_time;
         }
-        if other.orientation > self.orientation {
+        if bigger(other.orientation, self.orientation) {
             self.orientation = other.orientation;
             self.orientation_time = other.orientation_time;
         }
         self.samples += other.samples;
     }
+}
+
+/// Whether `value` replaces `current` as a maximum: larger, or the first NaN.
+fn bigger(value: f64, current: f64) -> bool {
+    value > current || (value.is_nan() && !current.is_nan())
 }
 
 fn last<J: Copy>(knots: &[Knot<J>]) -> Knot<J> {

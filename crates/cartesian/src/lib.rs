@@ -63,7 +63,7 @@ pub use error::CartesianError;
 pub use graph::{GraphCurve, GraphFunction, affine, zero};
 pub use knots::{DeviationReport, Knot};
 pub use line::LinePath;
-pub use options::{KnotCheck, KnotSearch, Settings, Tolerances};
+pub use options::{KnotCheck, KnotSearch, MAX_DENSE_SAMPLES, MAX_KNOTS, Settings, Tolerances};
 pub use parametric::ParametricPath;
 pub use path::{CartesianPath, PathState, STATIONARY_SPEED_RATIO, WithOrientation};
 pub use polygon::{LineSegment, MAX_POLYGON_SIDES, min_polygon_sides, polygon_area_error};

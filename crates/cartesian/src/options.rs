@@ -44,6 +44,12 @@ impl Tolerances {
     }
 }
 
+/// Most interior samples per knot interval the dense measure takes.
+pub const MAX_DENSE_SAMPLES: usize = 1_000_000;
+
+/// Most knots any table may have (also the cap of [`uniform_knots`](crate::uniform_knots)).
+pub const MAX_KNOTS: usize = 100_000_000;
+
 /// How the knots are checked against the tolerances.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum KnotCheck {
@@ -113,7 +119,8 @@ impl Settings {
     /// Checks the settings.
     ///
     /// # Errors
-    /// A divisor below 2, or a zero cap.
+    /// A divisor below 2, a zero cap, more than [`MAX_DENSE_SAMPLES`] samples or a knot cap
+    /// above [`MAX_KNOTS`].
     pub fn check(&self) -> Result<(), CartesianError> {
         let checks = [
             ("divisor df", self.divisor as usize, 2),
@@ -122,6 +129,20 @@ impl Settings {
             ("dense_samples", self.dense_samples, 1),
             ("max_knots", self.max_knots, 2),
         ];
+        if self.dense_samples > MAX_DENSE_SAMPLES {
+            return Err(CartesianError::OutOfRange {
+                name: "dense_samples",
+                requirement: "at most MAX_DENSE_SAMPLES (1e6)",
+                value: self.dense_samples as f64,
+            });
+        }
+        if self.max_knots > MAX_KNOTS {
+            return Err(CartesianError::OutOfRange {
+                name: "max_knots",
+                requirement: "at most MAX_KNOTS (1e8)",
+                value: self.max_knots as f64,
+            });
+        }
         for (name, value, least) in checks {
             if value < least {
                 return Err(CartesianError::OutOfRange {

@@ -28,12 +28,15 @@ impl PathState {
     }
 }
 
-/// A speed below this fraction of |P̈|·(tf − t0) counts as zero: the path is stationary there.
+/// A speed counts as zero (the path is stationary) when it is below this fraction both of
+/// |P̈|·(tf − t0) and of the path's speed scale, the largest of its speeds at t0, at the
+/// middle and at tf.
 ///
-/// The velocity of a path that stops is a difference of terms of size |P̈|·T, so its rounding
-/// residue is about 1e-16 of that; the threshold sits well above the residue and far below any
-/// speed at which the tangent is still well defined (at 1e-10 of it the direction of the
-/// computed velocity is still good to about 1e-6 rad).
+/// The velocity of a path that stops is a difference of terms of the size of its speeds, so
+/// its rounding residue is about 1e-16 of them; the threshold sits well above the residue and
+/// far below any speed at which the direction of motion is still well defined. The second
+/// scale keeps a short, sharp feature (a large |P̈| for a short time) from being taken for a
+/// stop.
 pub const STATIONARY_SPEED_RATIO: f64 = 1e-10;
 
 /// An end-effector path: a position with its derivatives, and an orientation, over a time
@@ -88,38 +91,36 @@ pub trait CartesianPath {
     /// [`CartesianError::NonFinite`] for a NaN time.
     fn curvature(&self, t: f64) -> Result<f64, CartesianError> {
         let state = self.state(checked_time(t)?);
-        let speed = state.velocity.norm();
-        if is_stationary(speed, state.acceleration.norm(), self.duration()) {
+        if is_stationary(self, &state) {
             return Err(CartesianError::Stationary {
                 time: t,
-                speed,
+                speed: state.velocity.norm(),
                 what: "the curvature",
             });
         }
         finite_at(t, curvature_of(&state.velocity, &state.acceleration))
     }
 
-    /// The unit tangent in the direction of motion at `t`: Ṗ/|Ṗ|; where the path stops, the
-    /// direction it leaves in, P̈/|P̈| (the limit of Ṗ/|Ṗ| from the right).
+    /// The unit tangent in the direction of motion at `t`: Ṗ/|Ṗ|. Where the path stops, the
+    /// direction it leaves in: P̈/|P̈| (the limit of Ṗ/|Ṗ| from the right) where the
+    /// acceleration is not itself a rounding residue, else the direction of the chord to a
+    /// little later (earlier at tf; the shortest of 1e-8, 1e-6, …, 1 times the duration whose
+    /// chord stands clear of rounding), which is where a law with several vanishing
+    /// derivatives (a quintic's rest) moves off.
     ///
     /// # Errors
-    /// [`CartesianError::Stationary`] where both Ṗ and P̈ vanish (a path that does not move,
-    /// such as a pure rotation); [`CartesianError::NonFinite`] for a NaN time.
+    /// [`CartesianError::Stationary`] where the path does not move at all nearby (a pure
+    /// rotation); [`CartesianError::NonFinitePath`] where it is not finite;
+    /// [`CartesianError::NonFinite`] for a NaN time.
     fn tangent(&self, t: f64) -> Result<Unit<Vector3<f64>>, CartesianError> {
         let state = self.state(checked_time(t)?);
-        let speed = state.velocity.norm();
-        let acceleration = state.acceleration.norm();
-        let direction = if is_stationary(speed, acceleration, self.duration()) {
-            state.acceleration
-        } else {
-            state.velocity
-        };
+        let direction = departure(self, t, &state);
         if !direction.iter().all(|c| c.is_finite()) {
             return Err(CartesianError::NonFinitePath { time: t });
         }
         Unit::try_new(direction, 0.0).ok_or(CartesianError::Stationary {
             time: t,
-            speed,
+            speed: state.velocity.norm(),
             what: "the tangent",
         })
     }
@@ -158,9 +159,59 @@ pub(crate) fn finite_at(t: f64, value: f64) -> Result<f64, CartesianError> {
     }
 }
 
-/// Whether a speed counts as zero (see [`STATIONARY_SPEED_RATIO`]).
-pub(crate) fn is_stationary(speed: f64, acceleration: f64, duration: f64) -> bool {
-    speed == 0.0 || speed <= STATIONARY_SPEED_RATIO * acceleration * duration
+/// The largest of the path's speeds at t0, at the middle and at tf.
+fn speed_scale<P: CartesianPath + ?Sized>(path: &P) -> f64 {
+    let (t0, tf) = (path.start_time(), path.end_time());
+    [t0, 0.5 * (t0 + tf), tf]
+        .into_iter()
+        .map(|t| path.state(t).velocity.norm())
+        .fold(0.0, f64::max)
+}
+
+/// Whether the path is stationary in `state` (see [`STATIONARY_SPEED_RATIO`]). The speed
+/// scale is sampled only when the speed is small against the acceleration.
+pub(crate) fn is_stationary<P: CartesianPath + ?Sized>(path: &P, state: &PathState) -> bool {
+    let speed = state.velocity.norm();
+    if speed == 0.0 {
+        return true;
+    }
+    if speed > STATIONARY_SPEED_RATIO * state.acceleration.norm() * path.duration() {
+        return false;
+    }
+    let scale = speed_scale(path);
+    scale == 0.0 || speed <= STATIONARY_SPEED_RATIO * scale
+}
+
+/// The direction of motion at `t` (see [`CartesianPath::tangent`]), not normalised.
+fn departure<P: CartesianPath + ?Sized>(path: &P, t: f64, state: &PathState) -> Vector3<f64> {
+    if !is_stationary(path, state) {
+        return state.velocity;
+    }
+    // A real acceleration changes the speed by a fair part of the path's speeds over its
+    // duration; a residue does not.
+    let duration = path.duration();
+    let acceleration = state.acceleration.norm();
+    if acceleration > 0.0 && acceleration * duration > STATIONARY_SPEED_RATIO * speed_scale(path) {
+        return state.acceleration;
+    }
+    // The chord to a little later (earlier at tf), over the shortest step whose chord stands
+    // clear of the position's rounding (1e-10 of it: the direction is then good to ~1e-6 rad
+    // at worst, and far better where the step is small against the curvature radius).
+    let (t0, tf) = (path.start_time(), path.end_time());
+    let noise = 1e-10 * state.position.coords.norm();
+    let mut chord = Vector3::zeros();
+    for fraction in [1e-8, 1e-6, 1e-4, 1e-2, 1.0] {
+        let h = fraction * duration;
+        chord = if t + h <= tf {
+            path.position(t + h) - state.position
+        } else {
+            state.position - path.position((t - h).max(t0))
+        };
+        if chord.norm() > noise {
+            break;
+        }
+    }
+    chord
 }
 
 /// |v × a| / |v|³.

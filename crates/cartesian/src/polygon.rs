@@ -9,7 +9,7 @@ use nalgebra::{Unit, Vector3};
 use crate::error::{CartesianError, finite};
 use crate::path::CartesianPath;
 
-/// Most polygon sides [`min_polygon_sides`] counts (an area tolerance of about 3e-19).
+/// Most polygon sides [`min_polygon_sides`] counts (an area tolerance of about 5.7e-18).
 pub const MAX_POLYGON_SIDES: usize = 1 << 30;
 
 /// 1 − A(N-gon)/A(circle) = 1 − sin x / x with x = 2π/N: the relative area a regular N-gon
@@ -83,7 +83,10 @@ pub struct LineSegment {
     pub angle: f64,
     /// Iterations of the line search.
     pub iterations: usize,
-    /// Whether the search hit its cap (the line is the longest found below θ*).
+    /// Whether the search stopped without meeting the band: at its iteration cap (the line
+    /// is then the longest chord found below the band, or the last one tried if none was), at
+    /// the resolution of the time axis, or at a point where the path does not move (the line
+    /// then runs to the segment's end unchecked). The knot stage still holds the tolerances.
     pub capped: bool,
 }
 
@@ -124,7 +127,8 @@ pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
     while t0 < end {
         let tangent = match path.tangent(t0) {
             Ok(tangent) => tangent,
-            // A path that does not move here has no direction to turn: one line to the end.
+            // The path does not move near T0: no direction to measure θ from. One line to the
+            // segment's end, flagged; the knot stage still holds the tolerances.
             Err(CartesianError::Stationary { .. }) => {
                 lines.push(LineSegment {
                     start: t0,
@@ -132,7 +136,7 @@ pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
                     segment: index,
                     angle: 0.0,
                     iterations: 0,
-                    capped: false,
+                    capped: true,
                 });
                 return Ok(());
             }
@@ -180,8 +184,8 @@ pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
                 }
             };
             if next <= t0 || next == tf {
-                // Below the resolution of the time axis: keep what there is.
-                break (tf, angle, false);
+                // Below the resolution of the time axis: keep what there is, flagged.
+                break (tf, angle, true);
             }
             tf = next;
         };

@@ -4,7 +4,9 @@
 use crate::error::{CartesianError, interval, positive};
 use crate::path::CartesianPath;
 
-/// A piece of the path over which the curvature changes by at most ε1 (as sampled).
+/// A piece of the path found by section 3.2: its curvature at the grid points the backward
+/// search visited differs from κ(Tsi) by less than ε1, except where the thesis's fix kept the
+/// original Tf (the search came back to Tsi), and the last segment, whose end is not sampled.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PathSegment {
     /// Tsi, s.

@@ -20,12 +20,13 @@ pub struct Deviation {
 }
 
 impl Deviation {
-    /// The larger of each component.
+    /// The larger of each component; NaN if either is NaN (a deviation that could not be
+    /// measured is never taken for a small one).
     #[must_use]
     pub fn max(self, other: Self) -> Self {
         Self {
-            position: self.position.max(other.position),
-            orientation: self.orientation.max(other.orientation),
+            position: nan_max(self.position, other.position),
+            orientation: nan_max(self.orientation, other.orientation),
         }
     }
 
@@ -33,6 +34,15 @@ impl Deviation {
     #[must_use]
     pub fn within(&self, position: f64, orientation: f64) -> bool {
         self.position <= position && self.orientation <= orientation
+    }
+}
+
+/// The larger of two numbers, NaN if either is NaN.
+pub(crate) fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
     }
 }
 

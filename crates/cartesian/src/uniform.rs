@@ -5,6 +5,7 @@ use knotpath_kinematics::Arm;
 
 use crate::error::{CartesianError, interval};
 use crate::knots::{DeviationReport, Knot, Problem};
+use crate::options::{MAX_DENSE_SAMPLES, MAX_KNOTS};
 use crate::path::CartesianPath;
 use crate::target::{Deviation, TaskTarget};
 
@@ -25,7 +26,8 @@ fn problem<'a, A: Arm, P: ?Sized>(
 /// `intervals` + 1 knots at uniform times over the path, in `configuration`.
 ///
 /// # Errors
-/// Zero intervals, an empty path interval, or a knot the arm cannot reach (naming its time).
+/// Zero intervals or [`MAX_KNOTS`] or more, an empty path interval, or a knot the arm cannot
+/// reach (naming its time).
 pub fn uniform_knots<A, P>(
     arm: &A,
     configuration: A::Configuration,
@@ -43,6 +45,9 @@ where
             needed: 1,
             given: 0,
         });
+    }
+    if intervals >= MAX_KNOTS {
+        return Err(CartesianError::TooManyKnots { max: MAX_KNOTS });
     }
     let (t0, tf) = (path.start_time(), path.end_time());
     interval("path", t0, tf)?;
@@ -81,6 +86,13 @@ where
             name: "dense samples",
             needed: 1,
             given: 0,
+        });
+    }
+    if samples > MAX_DENSE_SAMPLES {
+        return Err(CartesianError::OutOfRange {
+            name: "dense samples",
+            requirement: "at most MAX_DENSE_SAMPLES (1e6)",
+            value: samples as f64,
         });
     }
     Ok(problem(arm, A::Configuration::default(), path)

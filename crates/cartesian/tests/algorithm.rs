@@ -295,3 +295,38 @@ fn bad_tolerances_and_settings_are_errors() {
         })
     ));
 }
+
+/// y = 0.2 − 4(x − 0.2)², a strongly curved arc in reach of the 2R.
+fn arc(x: f64) -> [f64; 3] {
+    let d = x - 0.2;
+    [0.2 - 4.0 * d * d, -8.0 * d, -8.0]
+}
+
+#[test]
+fn line_search_works_from_a_quintic_rest() {
+    // A quintic rest-to-rest law has Ẋ = Ẍ = 0 at its start: the tangent comes from the chord
+    // just after it, so the angle criterion still runs and cuts the arc.
+    let arm = Planar2R::new(0.25, 0.25).expect("valid");
+    let law = Polynomial::quintic(0.0, 1.0, 0.05, 0.35, 0.0, 0.0, 0.0, 0.0).expect("valid");
+    let path = knotpath_cartesian::GraphCurve::planar(law, arc, UnitQuaternion::identity())
+        .expect("valid");
+    let u = path.tangent(0.0).expect("moves off");
+    let along = Vector3::new(1.0, 1.2, 0.0).normalize(); // r′ = (1, −8(x − 0.2)) at x = 0.05
+    assert!((u.into_inner() - along).norm() < 1e-5, "{u:?}");
+    let tolerances = Tolerances {
+        curvature: 100.0,
+        position: 1e-4,
+        ..loose(0.01, 0.01)
+    };
+    let plan =
+        approximate(&arm, Elbow::Up, &path, &tolerances, &Settings::default()).expect("reachable");
+    let r = &plan.report;
+    assert!(r.lines.len() > 3, "{:?}", r.lines);
+    let (_, inner) = r.lines.split_last().expect("lines");
+    for line in inner {
+        assert!(
+            (line.angle - r.target_angle).abs() < 0.01 && !line.capped,
+            "{line:?}"
+        );
+    }
+}

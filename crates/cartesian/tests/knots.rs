@@ -623,6 +623,88 @@ fn dense_deviation_needs_a_sample() {
 }
 
 #[test]
+fn huge_requests_are_errors_not_panics() {
+    let arm = thesis_arm();
+    let path = ThesisCycloid::thesis();
+    for n in [usize::MAX, 1 << 60] {
+        assert!(matches!(
+            knotpath_cartesian::uniform_knots(&arm, THESIS_CONFIGURATION, &path, n),
+            Err(CartesianError::TooManyKnots { .. })
+        ));
+    }
+    let plan = approximate(
+        &arm,
+        THESIS_CONFIGURATION,
+        &path,
+        &THESIS_TOLERANCES,
+        &Settings::default(),
+    )
+    .expect("reachable");
+    assert!(matches!(
+        dense_deviation(&arm, &path, &plan.knots, usize::MAX),
+        Err(CartesianError::OutOfRange { .. })
+    ));
+    let settings = Settings {
+        dense_samples: usize::MAX,
+        ..Settings::default()
+    };
+    assert!(matches!(
+        approximate(
+            &arm,
+            THESIS_CONFIGURATION,
+            &path,
+            &THESIS_TOLERANCES,
+            &settings
+        ),
+        Err(CartesianError::OutOfRange {
+            name: "dense_samples",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn a_path_not_finite_between_knots_is_never_reported_within_bounds() {
+    // The path is NaN on (0.3, 0.45), wider than any sample spacing: the samples see it.
+    let arm = Planar2R::new(0.25, 0.25).expect("valid");
+    let path = ParametricPath::new(
+        0.0,
+        1.0,
+        |t: f64| {
+            let x = if t > 0.3 && t < 0.45 {
+                f64::NAN
+            } else {
+                0.3 - 0.1 * t
+            };
+            PathState {
+                position: Point3::new(x, 0.1, 0.0),
+                velocity: Vector3::new(-0.1, 0.0, 0.0),
+                acceleration: Vector3::zeros(),
+            }
+        },
+        |_| UnitQuaternion::identity(),
+    )
+    .expect("valid");
+    for check in [KnotCheck::Midpoint, KnotCheck::Dense] {
+        match knots_on_lines(
+            &arm,
+            Elbow::Down,
+            &path,
+            &[1.0],
+            &EXAMPLE_363_TOLERANCES,
+            &thesis_settings(check),
+        ) {
+            Ok(plan) => assert!(
+                plan.report.dense.position.is_nan() || !plan.report.unmet.is_empty(),
+                "{check:?}: {:?}",
+                plan.report
+            ),
+            Err(e) => assert!(matches!(e, CartesianError::Kinematics { .. }), "{e}"),
+        }
+    }
+}
+
+#[test]
 fn knot_cap_is_an_error() {
     let arm = thesis_arm();
     let path = ThesisCycloid::thesis();

@@ -110,6 +110,27 @@ fn example_362_corner_transition() {
 }
 
 #[test]
+fn a_sharp_corner_is_not_a_stop() {
+    // Example 362 with t′ = 1e-10 s: |r″| = 7e9 m/s² for 2e-10 s, the speed 0.707 m/s at the
+    // corner. The curvature is defined and the tangent is the direction of motion.
+    let points = [
+        Point3::new(1.0, 0.0, 0.0),
+        Point3::new(1.0, 1.0, 0.0),
+        Point3::new(0.0, 1.0, 0.0),
+    ];
+    let path = CornerPath::new(&points, &[0.0, 1.0, 2.0], 1e-10, UnitQuaternion::identity())
+        .expect("valid");
+    let kappa = path.curvature(1.0).expect("moving");
+    // |v × a|/|v|³ with v = (−½, ½), a = (−1, −1)/(2t′).
+    close(kappa, 1.0 / (2e-10 * 0.5f64.sqrt().powi(3)), 1e-6);
+    let u = path.tangent(1.0).expect("moving").into_inner();
+    assert!(
+        (u - Vector3::new(-1.0, 1.0, 0.0).normalize()).norm() < 1e-12,
+        "{u}"
+    );
+}
+
+#[test]
 fn corner_path_of_several_corners() {
     // Four lines of a square, corners cut by 0.05 s transitions.
     let points = [
