@@ -103,11 +103,7 @@ where
     A::Target: TaskTarget,
     P: CartesianPath + ?Sized,
 {
-    tolerances.check()?;
-    settings.check()?;
-    let (t0, tf) = (path.start_time(), path.end_time());
-    interval("path", t0, tf)?;
-
+    check_inputs(path, tolerances, settings)?;
     let sides = min_polygon_sides(tolerances.polygon_area)?;
     let target_angle = PI / sides as f64;
     let segments = segment_by_curvature(path, tolerances.curvature, settings.divisor)?;
@@ -124,7 +120,7 @@ where
         )?;
     }
 
-    let mut plan = knots_on_lines(
+    let mut plan = knot_stage(
         arm,
         configuration,
         path,
@@ -165,10 +161,8 @@ where
     A::Target: TaskTarget,
     P: CartesianPath + ?Sized,
 {
-    tolerances.check()?;
-    settings.check()?;
+    check_inputs(path, tolerances, settings)?;
     let (t0, tf) = (path.start_time(), path.end_time());
-    interval("path", t0, tf)?;
     increasing("line ends", line_ends)?;
     match (line_ends.first(), line_ends.last()) {
         (Some(&first), Some(&last)) if first > t0 && last == tf => {}
@@ -187,6 +181,35 @@ where
             });
         }
     }
+    knot_stage(arm, configuration, path, line_ends, tolerances, settings)
+}
+
+/// The tolerances, the settings and the path's interval.
+fn check_inputs<P: CartesianPath + ?Sized>(
+    path: &P,
+    tolerances: &Tolerances,
+    settings: &Settings,
+) -> Result<(), CartesianError> {
+    tolerances.check()?;
+    settings.check()?;
+    interval("path", path.start_time(), path.end_time())
+}
+
+/// The knot stage on checked input: the thesis's procedure along each line, then the dense
+/// measure (and, with [`KnotCheck::Dense`], the refinement).
+fn knot_stage<A, P>(
+    arm: &A,
+    configuration: A::Configuration,
+    path: &P,
+    line_ends: &[f64],
+    tolerances: &Tolerances,
+    settings: &Settings,
+) -> Result<Approximation<A::Joints>, CartesianError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+    P: CartesianPath + ?Sized,
+{
     let problem = Problem {
         arm,
         configuration,
@@ -195,7 +218,7 @@ where
         orientation: tolerances.orientation,
     };
     let mut unmet = Vec::new();
-    let mut knots = vec![problem.knot(t0, None)?];
+    let mut knots = vec![problem.knot(path.start_time(), None)?];
     for &end in line_ends {
         problem.thesis_knots(
             end,

@@ -4,6 +4,8 @@
 // Reference values are quoted with every digit the independent computation gave.
 #![allow(clippy::excessive_precision)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use knotpath_cartesian::{
@@ -336,24 +338,7 @@ fn wiggle(amplitude: f64) -> impl CartesianPath {
                 qb[1] - qa[1] - amplitude * w * c,
             ];
             let ddq = [-amplitude * w * w * s, amplitude * w * w * s];
-            let (l1, l2) = (0.25, 0.25);
-            let (s1, c1) = q[0].sin_cos();
-            let (s12, c12) = (q[0] + q[1]).sin_cos();
-            let (d1, d12) = (dq[0], dq[0] + dq[1]);
-            let (a1, a12) = (ddq[0], ddq[0] + ddq[1]);
-            PathState {
-                position: Point3::new(l1 * c1 + l2 * c12, l1 * s1 + l2 * s12, 0.0),
-                velocity: Vector3::new(
-                    -l1 * s1 * d1 - l2 * s12 * d12,
-                    l1 * c1 * d1 + l2 * c12 * d12,
-                    0.0,
-                ),
-                acceleration: Vector3::new(
-                    -l1 * (c1 * d1 * d1 + s1 * a1) - l2 * (c12 * d12 * d12 + s12 * a12),
-                    -l1 * (s1 * d1 * d1 - c1 * a1) - l2 * (s12 * d12 * d12 - c12 * a12),
-                    0.0,
-                ),
-            }
+            common::planar_tip_state(0.25, 0.25, q, dq, ddq)
         },
         |_| UnitQuaternion::identity(),
     )

@@ -2,16 +2,18 @@
 //! the bounds, and the reported dense deviation is the true maximum at its samples (checked
 //! here with the arm's tip written out independently).
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
 use knotpath_cartesian::{
-    CartesianError, KnotCheck, KnotSearch, LinePath, ParametricPath, PathState, Settings,
-    Tolerances, approximate,
+    CartesianError, KnotCheck, KnotSearch, LinePath, ParametricPath, Settings, Tolerances,
+    approximate,
 };
 use knotpath_kinematics::Planar2R;
 use knotpath_kinematics::{Elbow, Puma560, Puma560Dimensions};
 use knotpath_profiles::Polynomial;
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
 const L1: f64 = 0.3;
@@ -56,23 +58,7 @@ fn path_of(m: Motion) -> impl knotpath_cartesian::CartesianPath {
         1.0,
         move |t: f64| {
             let (q, dq, ddq) = m.joints(t);
-            let (s1, c1) = q[0].sin_cos();
-            let (s12, c12) = (q[0] + q[1]).sin_cos();
-            let (d1, d12) = (dq[0], dq[0] + dq[1]);
-            let (a1, a12) = (ddq[0], ddq[0] + ddq[1]);
-            PathState {
-                position: Point3::new(L1 * c1 + L2 * c12, L1 * s1 + L2 * s12, 0.0),
-                velocity: Vector3::new(
-                    -L1 * s1 * d1 - L2 * s12 * d12,
-                    L1 * c1 * d1 + L2 * c12 * d12,
-                    0.0,
-                ),
-                acceleration: Vector3::new(
-                    -L1 * (c1 * d1 * d1 + s1 * a1) - L2 * (c12 * d12 * d12 + s12 * a12),
-                    -L1 * (s1 * d1 * d1 - c1 * a1) - L2 * (s12 * d12 * d12 - c12 * a12),
-                    0.0,
-                ),
-            }
+            common::planar_tip_state(L1, L2, q, dq, ddq)
         },
         |_| UnitQuaternion::identity(),
     )
