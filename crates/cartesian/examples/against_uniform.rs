@@ -1,13 +1,15 @@
 //! Knot counts of the adaptive approximation against uniform sampling at the same measured
 //! maximum deviation (dense, 7 samples per interval), for the thesis cycloid on the PUMA 560
-//! and for two lines joined by a short corner transition on the 2R.
+//! and for two lines joined by a short corner transition on the 2R; and, for the cycloid, the
+//! spread of the per-interval deviation of uniform knots and the fewest intervals any
+//! placement would need, Σ √(dᵢ/d_max) (the deviation of an interval grows as its square).
 //!
 //! `cargo run --release -p knotpath-cartesian --example against_uniform`
 
 use knotpath_cartesian::{
     CartesianError, CartesianPath, CornerPath, KnotSearch, Settings, THESIS_CONFIGURATION,
-    THESIS_TOLERANCES, TaskTarget, ThesisCycloid, Tolerances, approximate, thesis_arm,
-    uniform_intervals_for,
+    THESIS_TOLERANCES, TaskTarget, ThesisCycloid, Tolerances, approximate, dense_deviation,
+    thesis_arm, uniform_intervals_for, uniform_knots,
 };
 use knotpath_kinematics::{Arm, Elbow, Planar2R};
 use nalgebra::{Point3, UnitQuaternion};
@@ -62,6 +64,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &ThesisCycloid::thesis(),
         &THESIS_TOLERANCES,
     )?;
+    let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
+    for n in [33, 66, 132] {
+        let knots = uniform_knots(&arm, THESIS_CONFIGURATION, &path, n)?;
+        let mut d = Vec::with_capacity(n);
+        for w in knots.windows(2) {
+            d.push(dense_deviation(&arm, &path, w, 15)?.position);
+        }
+        let (lo, hi) = d
+            .iter()
+            .fold((f64::INFINITY, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
+        let fewest: f64 = d.iter().map(|x| (x / hi).sqrt()).sum();
+        println!(
+            "thesis cycloid, {n} uniform intervals: per-interval deviation {lo:.2e} .. {hi:.2e} m (15 samples); \
+             any placement needs >= {fewest:.1} intervals ({:.2} of uniform)",
+            fewest / n as f64
+        );
+    }
     let points = [
         Point3::new(0.35, -0.1, 0.0),
         Point3::new(0.35, 0.2, 0.0),

@@ -1,17 +1,36 @@
 //! The thesis's case (section 4.3): the PUMA 560, righty / elbow up / flip, follows the
-//! cycloid of section 4.3.1. Prints the report of the thesis's procedure and of the default
-//! (dense check), and the knot table.
+//! cycloid of section 4.3.1. Prints joint 1's range along the path for several readings of
+//! the cycloid's unit (against Figure 8), the report of the thesis's procedure and of the
+//! default (dense check), and the knot table.
 //!
 //! `cargo run --release -p knotpath-cartesian --example thesis_cycloid`
 
 use knotpath_cartesian::{
-    KnotCheck, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate,
-    thesis_arm,
+    CartesianPath, KnotCheck, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid,
+    approximate, thesis_arm,
 };
 
 fn main() -> Result<(), knotpath_cartesian::CartesianError> {
     let path = ThesisCycloid::thesis();
     let arm = thesis_arm();
+    println!(
+        "joint 1 along the path, inverse kinematics every 1 ms (Figure 8: -3.06 .. -2.92 rad)"
+    );
+    for scale in [1e-3, 5e-3, 1e-2, 2e-2] {
+        let cycloid = ThesisCycloid::with_scale(scale, 0.01, 1.0)?;
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..=990 {
+            let t = 0.01 + 0.001 * f64::from(k);
+            let q = knotpath_kinematics::Arm::inverse(&arm, &cycloid.pose(t), THESIS_CONFIGURATION)
+                .map_err(|source| knotpath_cartesian::CartesianError::Kinematics {
+                    time: t,
+                    source,
+                })?;
+            lo = lo.min(q[0]);
+            hi = hi.max(q[0]);
+        }
+        println!("  {:4.0} mm per unit: {lo:.4} .. {hi:.4} rad", scale * 1e3);
+    }
     for check in [KnotCheck::Midpoint, KnotCheck::Dense] {
         let settings = Settings {
             check,

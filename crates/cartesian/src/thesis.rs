@@ -93,43 +93,23 @@ impl ThesisCycloid {
     /// [`THESIS_END_TIME`], starting at H(Ts).
     #[must_use]
     pub fn thesis() -> Self {
-        let [phi, theta, psi] = THESIS_START_ANGLES;
-        Self::build(
-            THESIS_CYCLOID_SCALE,
-            THESIS_START_TIME,
-            THESIS_END_TIME,
-            Vector3::from(THESIS_START_POSITION),
-            [phi, theta, psi],
-            THESIS_PHI_RATE,
-        )
+        Self::build(THESIS_CYCLOID_SCALE, THESIS_START_TIME, THESIS_END_TIME)
     }
 
-    /// The same cycloid at another scale (metres per unit), start time and end time.
+    /// The same cycloid at another scale (metres per unit), start time and end time, still
+    /// starting at H(Ts).
     ///
     /// # Errors
     /// A non-positive or non-finite scale; a non-finite or empty interval.
     pub fn with_scale(scale: f64, start_time: f64, end_time: f64) -> Result<Self, CartesianError> {
         positive("cycloid scale", scale)?;
         interval("cycloid", start_time, end_time)?;
-        let [phi, theta, psi] = THESIS_START_ANGLES;
-        Ok(Self::build(
-            scale,
-            start_time,
-            end_time,
-            Vector3::from(THESIS_START_POSITION),
-            [phi, theta, psi],
-            THESIS_PHI_RATE,
-        ))
+        Ok(Self::build(scale, start_time, end_time))
     }
 
-    fn build(
-        scale: f64,
-        start_time: f64,
-        end_time: f64,
-        start: Vector3<f64>,
-        [phi, theta, psi]: [f64; 3],
-        phi_rate: f64,
-    ) -> Self {
+    /// The cycloid of checked scale and interval, placed at H(Ts).
+    fn build(scale: f64, start_time: f64, end_time: f64) -> Self {
+        let [phi, theta, psi] = THESIS_START_ANGLES;
         let fixed = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -theta)
             * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), psi);
         let (c, _, _) = unit_cycloid(start_time);
@@ -137,9 +117,9 @@ impl ThesisCycloid {
             scale,
             start_time,
             end_time,
-            origin: start - scale * c,
+            origin: Vector3::from(THESIS_START_POSITION) - scale * c,
             start_phi: phi,
-            phi_rate,
+            phi_rate: THESIS_PHI_RATE,
             fixed,
         }
     }
