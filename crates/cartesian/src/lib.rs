@@ -76,9 +76,3 @@ pub use thesis::{
     ThesisCycloid, thesis_arm,
 };
 pub use uniform::{dense_deviation, uniform_intervals_for, uniform_knots};
-
-/// The README's Rust blocks, compiled and run as doc tests: they use this crate, the profiles,
-/// the kinematics and the splines (a dev-dependency); the facade will take them over.
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeDoctests;

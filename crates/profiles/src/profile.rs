@@ -65,6 +65,28 @@ pub trait Profile {
     fn jerk(&self, t: f64) -> f64 {
         self.state(t).jerk
     }
+
+    /// q(tₖ) for every time of `times`, written into the same place of `out`.
+    ///
+    /// For sampling a control loop's grid in one call: the default evaluates
+    /// [`Profile::position`] time by time, and a profile that can do better (a spline that walks
+    /// its pieces instead of searching them) overrides it. Any order of times gives the right
+    /// answer; increasing times are the fast case. Only the first `min(times.len(), out.len())`
+    /// places are written. Never allocates.
+    ///
+    /// ```
+    /// use knotpath_profiles::{Polynomial, Profile};
+    /// let q = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0)?;
+    /// let mut out = [0.0; 3];
+    /// q.sample_positions(&[0.0, 0.5, 1.0], &mut out);
+    /// assert_eq!(out, [0.0, 0.5, 1.0]);
+    /// # Ok::<(), knotpath_profiles::ProfileError>(())
+    /// ```
+    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+        for (slot, &t) in out.iter_mut().zip(times) {
+            *slot = self.position(t);
+        }
+    }
 }
 
 impl<P: Profile + ?Sized> Profile for &P {
@@ -80,6 +102,9 @@ impl<P: Profile + ?Sized> Profile for &P {
     fn position(&self, t: f64) -> f64 {
         (**self).position(t)
     }
+    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+        (**self).sample_positions(times, out);
+    }
 }
 
 impl<P: Profile + ?Sized> Profile for Box<P> {
@@ -94,6 +119,9 @@ impl<P: Profile + ?Sized> Profile for Box<P> {
     }
     fn position(&self, t: f64) -> f64 {
         (**self).position(t)
+    }
+    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+        (**self).sample_positions(times, out);
     }
 }
 

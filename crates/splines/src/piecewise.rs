@@ -92,6 +92,14 @@ impl<const K: usize> Profile for PiecewisePolynomial<K> {
     fn state(&self, t: f64) -> State {
         self.state_of_piece(self.piece_index(t), t)
     }
+
+    /// Walks the pieces with a [`Cursor`]: no search for increasing times.
+    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+        let mut cursor = self.cursor();
+        for (slot, &t) in out.iter_mut().zip(times) {
+            *slot = cursor.position(t);
+        }
+    }
 }
 
 /// Evaluates a [`PiecewisePolynomial`] at a sequence of times, remembering the current piece.
@@ -122,6 +130,25 @@ impl<const K: usize> Cursor<'_, K> {
     /// Position, velocity, acceleration and jerk at `t` (the end state outside [t₀, tₙ]).
     #[inline]
     pub fn state(&mut self, t: f64) -> State {
+        let i = self.seek(t);
+        self.spline.state_of_piece(i, t)
+    }
+
+    /// q(t), by Horner's rule on the position alone.
+    #[inline]
+    pub fn position(&mut self, t: f64) -> f64 {
+        let i = self.seek(t);
+        let times = &self.spline.times;
+        let s = t.clamp(times[0], times[times.len() - 1]) - times[i];
+        self.spline.coefficients[i]
+            .iter()
+            .rev()
+            .fold(0.0, |acc, &c| acc * s + c)
+    }
+
+    /// Moves to the piece that holds `t` and returns its index.
+    #[inline]
+    fn seek(&mut self, t: f64) -> usize {
         let times = &self.spline.times;
         let last = self.spline.coefficients.len() - 1;
         let mut i = self.index;
@@ -133,13 +160,7 @@ impl<const K: usize> Cursor<'_, K> {
             }
         }
         self.index = i;
-        self.spline.state_of_piece(i, t)
-    }
-
-    /// q(t).
-    #[inline]
-    pub fn position(&mut self, t: f64) -> f64 {
-        self.state(t).position
+        i
     }
 
     /// The index of the piece the last call evaluated.
@@ -176,6 +197,9 @@ macro_rules! piecewise_spline {
             }
             fn state(&self, t: f64) -> knotpath_profiles::State {
                 self.piecewise.state(t)
+            }
+            fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+                self.piecewise.sample_positions(times, out);
             }
         }
     };

@@ -86,6 +86,7 @@ proptest! {
             // Mostly forward, sometimes back.
             x += rng.uniform(-0.05, 0.2) * (tf - t0) / 10.0;
             prop_assert_eq!(cursor.state(x), q.state(x));
+            prop_assert_eq!(cursor.position(x), q.state(x).position);
         }
     }
 }

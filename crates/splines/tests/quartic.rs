@@ -286,10 +286,17 @@ fn cursor_agrees_with_binary_search_in_any_order() {
         .chain((0..200).map(|_| rng.uniform(-0.2, 1.2)))
         .chain(UNEVEN_T)
         .collect();
-    for t in times {
+    for &t in &times {
         assert_eq!(cursor.state(t), q.state(t), "t = {t}");
+        assert_eq!(cursor.position(t), q.state(t).position, "t = {t}");
     }
     assert!(cursor.state(f64::NAN).position.is_nan());
+    // The grid sampler walks the same pieces: bit for bit the binary-search positions.
+    let mut sampled = vec![0.0; times.len()];
+    q.sample_positions(&times, &mut sampled);
+    for (&t, &p) in times.iter().zip(&sampled) {
+        assert_eq!(p, q.state(t).position, "t = {t}");
+    }
 }
 
 #[test]

@@ -1,0 +1,73 @@
+//! The thesis's case end to end: the cycloid's knots (knotpath-cartesian), a Procedure 1
+//! spline per joint (knotpath-splines), tracked by the Table IV motor behind each PUMA 560
+//! gear. Prints each motor's joint-side limits, each joint's report, and the peak joint speed
+//! and acceleration of the splines against those limits.
+//!
+//! `cargo run --release -p knotpath-tracking --example thesis_tracking`
+
+use knotpath_cartesian::{
+    Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate, thesis_arm,
+};
+use knotpath_profiles::Profile;
+use knotpath_splines::{EndState, QuarticSpline};
+use knotpath_tracking::{TrackingSettings, thesis_motors, track};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let plan = approximate(
+        &thesis_arm(),
+        THESIS_CONFIGURATION,
+        &ThesisCycloid::thesis(),
+        &THESIS_TOLERANCES,
+        &Settings::default(),
+    )?;
+    let times = plan.times();
+    let splines = (0..6)
+        .map(|j| QuarticSpline::procedure1(&times, &plan.joint(j), EndState::REST, EndState::REST))
+        .collect::<Result<Vec<_>, _>>()?;
+    let motors = thesis_motors();
+    for settle in [0.0, 0.5] {
+        let settings = TrackingSettings {
+            settle_time: settle,
+            ..TrackingSettings::default()
+        };
+        let tracking = track(&splines, &motors, &settings)?;
+        println!(
+            "{} knots; {} step times of {:.1} µs from {} s; settle time {settle} s",
+            plan.knots.len(),
+            tracking.step_times,
+            tracking.step_period * 1e6,
+            tracking.start_time
+        );
+        for (j, ((joint, motor), spline)) in tracking
+            .joints
+            .iter()
+            .zip(&motors)
+            .zip(&splines)
+            .enumerate()
+        {
+            let (mut v, mut a, mut at) = (0.0_f64, 0.0_f64, 0.0);
+            for k in 0..=9900 {
+                let t = 0.01 + 1e-4 * f64::from(k);
+                let s = spline.state(t);
+                v = v.max(s.velocity.abs());
+                if s.acceleration.abs() > a {
+                    a = s.acceleration.abs();
+                    at = t;
+                }
+            }
+            println!(
+                "joint {}: gear {:.4}; spline peak |q'| {v:.4e} rad/s (motor {:.4e}), |q''| {a:.4e} rad/s² at {at:.4} s (motor {:.4e})",
+                j + 1,
+                motor.gear_ratio(),
+                motor.joint_max_speed(),
+                motor.joint_max_acceleration()
+            );
+            println!("  {}", joint.report);
+            println!(
+                "  end error {:.4e} rad, final {:.4e} rad, lagging until {:?}",
+                joint.report.end_error, joint.report.final_error, joint.report.lagging_until
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,112 @@
+//! [`TrackingError`]: every way the input to the tracker can be wrong.
+
+use thiserror::Error;
+
+/// What was wrong with a motor, a setting or a trajectory, and with which value.
+///
+/// A trajectory the motor cannot follow is **not** an error: the tracker follows it as closely
+/// as the limits allow and says so in its [`crate::JointReport`].
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum TrackingError {
+    /// A number that must be finite is NaN or infinite.
+    #[error("{what} must be finite, got {value}")]
+    NonFinite {
+        /// The quantity.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A quantity that must be positive is zero or negative.
+    #[error("{what} must be positive, got {value}")]
+    NotPositive {
+        /// The quantity.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A quantity that must not be negative is negative.
+    #[error("{what} must not be negative, got {value}")]
+    Negative {
+        /// The quantity.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// No joint to track.
+    #[error("no joint to track: give at least one profile and one motor")]
+    NoJoints,
+    /// Profiles and motors are not paired one to one.
+    #[error("{profiles} profiles but {motors} motors: give one motor per joint")]
+    LengthMismatch {
+        /// Number of profiles.
+        profiles: usize,
+        /// Number of motors.
+        motors: usize,
+    },
+    /// The step period is shorter than a motor's shortest pulse interval, so even one pulse per
+    /// step time would exceed its maximum pulse rate.
+    #[error(
+        "step period {period} s is shorter than joint {joint}'s shortest pulse interval {minimum} s (1 / maximum pulse rate)"
+    )]
+    StepPeriodTooShort {
+        /// The step period asked for.
+        period: f64,
+        /// 1 / the motor's maximum pulse rate.
+        minimum: f64,
+        /// The joint (0-based) whose motor sets the minimum.
+        joint: usize,
+    },
+    /// The trajectory and the settle time together last no time at all.
+    #[error("nothing to track: the profiles and the settle time span {span} s")]
+    EmptySpan {
+        /// End minus start of the tracked span.
+        span: f64,
+    },
+    /// The span needs more step times than the tracker accepts.
+    #[error(
+        "{span} s at a step period of {period} s needs {ticks} step times, more than the limit {limit}"
+    )]
+    TooManySteps {
+        /// The tracked span, s.
+        span: f64,
+        /// The step period, s.
+        period: f64,
+        /// Step times needed.
+        ticks: f64,
+        /// [`crate::MAX_STEP_TIMES`].
+        limit: u64,
+    },
+    /// A profile gave a NaN or infinite position, or a non-finite start or end time.
+    #[error("joint {joint}'s profile is not finite at t = {time} s (value {value})")]
+    NonFiniteProfile {
+        /// The joint (0-based).
+        joint: usize,
+        /// The time asked, s.
+        time: f64,
+        /// What the profile gave.
+        value: f64,
+    },
+}
+
+/// Finite and > 0.
+pub(crate) fn positive(what: &'static str, value: f64) -> Result<f64, TrackingError> {
+    if !value.is_finite() {
+        return Err(TrackingError::NonFinite { what, value });
+    }
+    if value <= 0.0 {
+        return Err(TrackingError::NotPositive { what, value });
+    }
+    Ok(value)
+}
+
+/// Finite and >= 0.
+pub(crate) fn non_negative(what: &'static str, value: f64) -> Result<f64, TrackingError> {
+    if !value.is_finite() {
+        return Err(TrackingError::NonFinite { what, value });
+    }
+    if value < 0.0 {
+        return Err(TrackingError::Negative { what, value });
+    }
+    Ok(value)
+}

@@ -1,0 +1,181 @@
+//! [`StepperMotor`]: the motor that drives one joint, through its gear.
+
+use std::f64::consts::TAU;
+
+use crate::error::{TrackingError, positive};
+
+/// A stepper motor and the gear between it and its joint.
+///
+/// Everything is stored in SI units at the **motor shaft**: the motor turns `gear_ratio` times
+/// for one turn of the joint, so one step moves the joint by
+/// 2π / (`steps_per_revolution` · `gear_ratio`) rad (the [`resolution`](Self::resolution)).
+/// The limits act on the step generator: it never issues pulses faster than
+/// [`max_step_rate`](Self::max_step_rate) (the lower of the pulse-rate limit and the top speed)
+/// and never changes its rate faster than [`max_step_acceleration`](Self::max_step_acceleration).
+///
+/// ```
+/// use knotpath_tracking::StepperMotor;
+/// // Table IV of the thesis, behind the PUMA 560's joint-1 gear (62.6:1).
+/// let motor = StepperMotor::table_iv().with_gear_ratio(62.6111)?;
+/// assert_eq!(motor.max_step_rate(), 20_000.0); // 50 rev/s · 400 steps = 20 kHz
+/// assert!((motor.resolution() - 2.509e-4).abs() < 1e-7); // rad of joint per step
+/// # Ok::<(), knotpath_tracking::TrackingError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepperMotor {
+    steps_per_revolution: u32,
+    max_speed: f64,
+    max_acceleration: f64,
+    max_pulse_rate: f64,
+    gear_ratio: f64,
+}
+
+impl StepperMotor {
+    /// A motor from its data sheet, in SI units at the motor shaft.
+    ///
+    /// - `steps_per_revolution`: full steps (or microsteps) per motor turn;
+    /// - `max_speed`: top shaft speed, rad/s;
+    /// - `max_acceleration`: the largest change of shaft speed, rad/s²;
+    /// - `max_pulse_rate`: the fastest pulse train the driver accepts, Hz;
+    /// - `gear_ratio`: motor turns per joint turn (1 for a direct drive).
+    ///
+    /// # Errors
+    /// [`TrackingError::NotPositive`] for zero steps or a zero or negative rate, speed,
+    /// acceleration or gear ratio; [`TrackingError::NonFinite`] for NaN or infinite values.
+    pub fn new(
+        steps_per_revolution: u32,
+        max_speed: f64,
+        max_acceleration: f64,
+        max_pulse_rate: f64,
+        gear_ratio: f64,
+    ) -> Result<Self, TrackingError> {
+        if steps_per_revolution == 0 {
+            return Err(TrackingError::NotPositive {
+                what: "steps per revolution",
+                value: 0.0,
+            });
+        }
+        Ok(Self {
+            steps_per_revolution,
+            max_speed: positive("maximum speed (rad/s)", max_speed)?,
+            max_acceleration: positive("maximum acceleration (rad/s²)", max_acceleration)?,
+            max_pulse_rate: positive("maximum pulse rate (Hz)", max_pulse_rate)?,
+            gear_ratio: positive("gear ratio", gear_ratio)?,
+        })
+    }
+
+    /// The motor of the thesis's Table IV, driving its joint directly (gear ratio 1): 400 steps
+    /// per revolution, 50 rev/s, 999 deg/s² (the top of its acceleration range), 20 kHz.
+    ///
+    /// See [`crate::table_iv`] for the figures in the table's units and
+    /// [`crate::thesis_motors`] for the six PUMA 560 joints with their gears.
+    #[must_use]
+    pub fn table_iv() -> Self {
+        use crate::table_iv::{
+            ACCELERATION_DEG_PER_S2, MAX_PULSE_RATE_HZ, SPEED_REV_PER_S, STEPS_PER_REVOLUTION,
+        };
+        Self {
+            steps_per_revolution: STEPS_PER_REVOLUTION,
+            max_speed: SPEED_REV_PER_S * TAU,
+            max_acceleration: ACCELERATION_DEG_PER_S2.to_radians(),
+            max_pulse_rate: MAX_PULSE_RATE_HZ,
+            gear_ratio: 1.0,
+        }
+    }
+
+    /// The same motor behind another gear (motor turns per joint turn).
+    ///
+    /// # Errors
+    /// [`TrackingError::NotPositive`] or [`TrackingError::NonFinite`] for a ratio that is not
+    /// a positive number.
+    pub fn with_gear_ratio(self, gear_ratio: f64) -> Result<Self, TrackingError> {
+        Ok(Self {
+            gear_ratio: positive("gear ratio", gear_ratio)?,
+            ..self
+        })
+    }
+
+    /// The same motor behind a gear ratio the caller knows to be positive and finite.
+    pub(crate) const fn geared(self, gear_ratio: f64) -> Self {
+        Self { gear_ratio, ..self }
+    }
+
+    /// The same motor with another acceleration limit, rad/s² at the motor shaft.
+    ///
+    /// # Errors
+    /// [`TrackingError::NotPositive`] or [`TrackingError::NonFinite`] for a limit that is not
+    /// a positive number.
+    pub fn with_max_acceleration(self, max_acceleration: f64) -> Result<Self, TrackingError> {
+        Ok(Self {
+            max_acceleration: positive("maximum acceleration (rad/s²)", max_acceleration)?,
+            ..self
+        })
+    }
+
+    /// Steps per motor revolution.
+    #[must_use]
+    pub fn steps_per_revolution(&self) -> u32 {
+        self.steps_per_revolution
+    }
+
+    /// Top shaft speed, rad/s.
+    #[must_use]
+    pub fn max_speed(&self) -> f64 {
+        self.max_speed
+    }
+
+    /// Largest change of shaft speed, rad/s².
+    #[must_use]
+    pub fn max_acceleration(&self) -> f64 {
+        self.max_acceleration
+    }
+
+    /// Fastest pulse train the driver accepts, Hz.
+    #[must_use]
+    pub fn max_pulse_rate(&self) -> f64 {
+        self.max_pulse_rate
+    }
+
+    /// Motor turns per joint turn.
+    #[must_use]
+    pub fn gear_ratio(&self) -> f64 {
+        self.gear_ratio
+    }
+
+    /// One step at the motor shaft, rad.
+    #[must_use]
+    pub fn step_angle(&self) -> f64 {
+        TAU / f64::from(self.steps_per_revolution)
+    }
+
+    /// One step at the joint, rad: 2π / (steps per revolution · gear ratio).
+    #[must_use]
+    pub fn resolution(&self) -> f64 {
+        self.step_angle() / self.gear_ratio
+    }
+
+    /// The fastest step rate, steps/s: the lower of the maximum pulse rate and the top speed.
+    #[must_use]
+    pub fn max_step_rate(&self) -> f64 {
+        self.max_pulse_rate.min(self.max_speed / self.step_angle())
+    }
+
+    /// The largest change of step rate, steps/s².
+    #[must_use]
+    pub fn max_step_acceleration(&self) -> f64 {
+        self.max_acceleration / self.step_angle()
+    }
+
+    /// The fastest the joint can turn, rad/s ([`max_step_rate`](Self::max_step_rate) ·
+    /// [`resolution`](Self::resolution)).
+    #[must_use]
+    pub fn joint_max_speed(&self) -> f64 {
+        self.max_step_rate() * self.resolution()
+    }
+
+    /// The largest joint acceleration, rad/s² (the shaft's limit divided by the gear ratio).
+    #[must_use]
+    pub fn joint_max_acceleration(&self) -> f64 {
+        self.max_acceleration / self.gear_ratio
+    }
+}

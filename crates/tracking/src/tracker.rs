@@ -1,0 +1,412 @@
+//! [`track`]: every joint of a trajectory through its stepper motor, on common step times.
+
+use knotpath_profiles::Profile;
+
+use crate::error::{TrackingError, non_negative, positive};
+use crate::motor::StepperMotor;
+use crate::report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking, step_time};
+use crate::step::{Limit, Ramp, choose_step};
+
+/// The most step times [`track`] accepts (5 000 s at 20 kHz).
+pub const MAX_STEP_TIMES: u64 = 100_000_000;
+
+/// Step times sampled per call of [`Profile::sample_positions`] (a stack buffer).
+const BLOCK: usize = 256;
+
+/// How to track.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackingSettings {
+    /// The time between step times, s. `None` (the default) takes the time the slowest motor
+    /// needs for one step at its fastest step rate: the thesis's "time it takes for the shaft
+    /// to move through a step", 50 µs for the Table IV motor. A period must give every motor
+    /// room for at least one pulse.
+    pub step_period: Option<f64>,
+    /// Extra time after the last profile ends, s, for a motor that lags to catch up (0 by
+    /// default).
+    pub settle_time: f64,
+    /// Whether to keep the desired and commanded positions of every step time (on by default;
+    /// the pulse trains and reports are always kept).
+    pub record_positions: bool,
+}
+
+impl Default for TrackingSettings {
+    fn default() -> Self {
+        Self {
+            step_period: None,
+            settle_time: 0.0,
+            record_positions: true,
+        }
+    }
+}
+
+/// Tracks every joint's profile with its motor, on the step times
+/// tₖ = t₀ + k·Δt, k = 0, 1, …, from the earliest profile start to the latest end (plus the
+/// settle time).
+///
+/// Each motor starts at rest on the step nearest its profile's start. At each step time the
+/// tracker reads the shaft, takes the profile's position at the next step time and chooses,
+/// by [`choose_step`], among n pulses one way, n the other way and no step (the thesis's
+/// section 4.2). The target of that choice is the profile's position whenever the motor's
+/// step generator can reach it within the pulse-rate and acceleration limits; otherwise it is
+/// the nearest position the limits allow, and the report names the limit and where it bound
+/// (see [`crate::step`] for the step generator).
+///
+/// Profiles hold their end state outside their own time span, so joints with different spans
+/// share the step times.
+///
+/// # Errors
+/// - [`TrackingError::NoJoints`], [`TrackingError::LengthMismatch`]: not one motor per profile;
+/// - [`TrackingError::NotPositive`], [`TrackingError::NonFinite`], [`TrackingError::Negative`]:
+///   a bad step period or settle time;
+/// - [`TrackingError::StepPeriodTooShort`]: a period shorter than a motor's pulse interval;
+/// - [`TrackingError::EmptySpan`], [`TrackingError::TooManySteps`]: nothing, or too much, to
+///   track;
+/// - [`TrackingError::NonFiniteProfile`]: a profile gave a NaN or infinite value.
+///
+/// A profile the motor cannot follow is not an error.
+///
+/// # Example
+/// ```
+/// use knotpath_profiles::Polynomial;
+/// use knotpath_tracking::{StepperMotor, TrackingSettings, track};
+/// // Joint 1 of the PUMA 560 turns 0.1 rad in 2 s behind the Table IV motor.
+/// let q = Polynomial::cubic(0.0, 2.0, 0.0, 0.1, 0.0, 0.0)?;
+/// let motor = StepperMotor::table_iv().with_gear_ratio(62.6111)?;
+/// let tracking = track(&[q], &[motor], &TrackingSettings::default())?;
+/// let report = &tracking.joints[0].report;
+/// assert!(report.max_error <= 0.5 * report.resolution * (1.0 + 1e-9));
+/// assert!(report.limit.is_none());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn track<P: Profile>(
+    profiles: &[P],
+    motors: &[StepperMotor],
+    settings: &TrackingSettings,
+) -> Result<Tracking, TrackingError> {
+    if profiles.is_empty() && motors.is_empty() {
+        return Err(TrackingError::NoJoints);
+    }
+    if profiles.len() != motors.len() {
+        return Err(TrackingError::LengthMismatch {
+            profiles: profiles.len(),
+            motors: motors.len(),
+        });
+    }
+    let period = match settings.step_period {
+        Some(p) => positive("step period (s)", p)?,
+        None => motors
+            .iter()
+            .map(|m| 1.0 / m.max_step_rate())
+            .fold(0.0, f64::max),
+    };
+    let settle = non_negative("settle time (s)", settings.settle_time)?;
+    let mut max_pulses = Vec::with_capacity(motors.len());
+    for (joint, motor) in motors.iter().enumerate() {
+        // Pulses one step time can hold; the 1e-9 forgives the rounding of 1/f·f.
+        let room = (motor.max_pulse_rate() * period + 1e-9).floor();
+        if room < 1.0 {
+            return Err(TrackingError::StepPeriodTooShort {
+                period,
+                minimum: 1.0 / motor.max_pulse_rate(),
+                joint,
+            });
+        }
+        max_pulses.push(room.min(f64::from(u32::MAX)) as u32);
+    }
+    let mut start = f64::INFINITY;
+    let mut end = f64::NEG_INFINITY;
+    for (joint, profile) in profiles.iter().enumerate() {
+        for time in [profile.start_time(), profile.end_time()] {
+            if !time.is_finite() {
+                return Err(TrackingError::NonFiniteProfile {
+                    joint,
+                    time,
+                    value: time,
+                });
+            }
+        }
+        start = start.min(profile.start_time());
+        end = end.max(profile.end_time());
+    }
+    let span = end + settle - start;
+    if span.is_nan() || span <= 0.0 {
+        return Err(TrackingError::EmptySpan { span });
+    }
+    // Intervals; the 1e-9 keeps a span that is a whole number of periods from gaining one.
+    let intervals = (span / period - 1e-9).ceil();
+    if intervals + 1.0 > MAX_STEP_TIMES as f64 {
+        return Err(TrackingError::TooManySteps {
+            span,
+            period,
+            ticks: intervals + 1.0,
+            limit: MAX_STEP_TIMES,
+        });
+    }
+    let grid = Grid {
+        start,
+        period,
+        count: intervals as usize + 1,
+    };
+    // Joint by joint (the tracker's state stays in registers), each profile sampled a block
+    // of step times at a time into a stack buffer.
+    let mut times = [0.0; BLOCK];
+    let mut positions = [0.0; BLOCK];
+    let mut joints = Vec::with_capacity(profiles.len());
+    for (joint, ((profile, motor), max_pulses)) in
+        profiles.iter().zip(motors).zip(max_pulses).enumerate()
+    {
+        let mut tracker = JointTracker::new(
+            motor,
+            max_pulses,
+            grid.index_at_or_after(profile.end_time()),
+            &grid,
+            settings.record_positions,
+        );
+        let mut block_start = 0;
+        while block_start < grid.count {
+            let len = BLOCK.min(grid.count - block_start);
+            for (i, t) in times[..len].iter_mut().enumerate() {
+                *t = step_time(grid.start, grid.period, block_start + i);
+            }
+            profile.sample_positions(&times[..len], &mut positions[..len]);
+            if let Some(i) = positions[..len].iter().position(|p| !p.is_finite()) {
+                return Err(TrackingError::NonFiniteProfile {
+                    joint,
+                    time: times[i],
+                    value: positions[i],
+                });
+            }
+            for i in 0..len {
+                tracker.step(block_start + i, times[i], positions[i], &grid);
+            }
+            block_start += len;
+        }
+        joints.push(tracker.finish(grid.count));
+    }
+    Ok(Tracking {
+        start_time: start,
+        step_period: period,
+        step_times: grid.count,
+        joints,
+    })
+}
+
+/// The common step times.
+struct Grid {
+    start: f64,
+    period: f64,
+    count: usize,
+}
+
+impl Grid {
+    /// The first step index whose time is at or after `t` (the last index if none is).
+    fn index_at_or_after(&self, t: f64) -> usize {
+        let k = ((t - self.start) / self.period - 1e-9).ceil().max(0.0);
+        (k as usize).min(self.count - 1)
+    }
+}
+
+/// The running statistics of one joint's errors and pulses.
+struct Tally {
+    max_error: f64,
+    max_error_time: f64,
+    sum_squares: f64,
+    end_error: f64,
+    final_error: f64,
+    lagging_until: Option<f64>,
+    steps: u64,
+    reversals: u64,
+    last_direction: Option<Direction>,
+    peak_step_rate: f64,
+    limit: Option<LimitReport>,
+}
+
+impl Tally {
+    fn new() -> Self {
+        Self {
+            max_error: 0.0,
+            max_error_time: 0.0,
+            sum_squares: 0.0,
+            end_error: 0.0,
+            final_error: 0.0,
+            lagging_until: None,
+            steps: 0,
+            reversals: 0,
+            last_direction: None,
+            peak_step_rate: 0.0,
+            limit: None,
+        }
+    }
+
+    /// Counts the error at step time `time`; `half_step` already includes rounding.
+    #[inline]
+    fn error(&mut self, time: f64, error: f64, half_step: f64) {
+        let size = error.abs();
+        if size > self.max_error {
+            self.max_error = size;
+            self.max_error_time = time;
+        }
+        if size > half_step {
+            self.lagging_until = Some(time);
+        }
+        self.sum_squares += error * error;
+    }
+
+    /// Counts a pulse train.
+    #[inline]
+    fn pulses(&mut self, direction: Direction, count: u32) {
+        self.steps += u64::from(count);
+        if self.last_direction.is_some_and(|d| d != direction) {
+            self.reversals += 1;
+        }
+        self.last_direction = Some(direction);
+    }
+
+    /// Counts a limit that bound at step time `time`.
+    #[inline]
+    fn limit(&mut self, time: f64, limit: Limit) {
+        let report = self.limit.get_or_insert(LimitReport {
+            first: limit,
+            first_time: time,
+            last_time: time,
+            rate_steps: 0,
+            acceleration_steps: 0,
+        });
+        report.last_time = time;
+        match limit {
+            Limit::Rate => report.rate_steps += 1,
+            Limit::Acceleration => report.acceleration_steps += 1,
+        }
+    }
+}
+
+/// One joint's tracking state: its motor's step generator, the shaft and what is recorded.
+struct JointTracker {
+    resolution: f64,
+    per_radian: f64,
+    /// Half a step, rad, with room for rounding.
+    half_step: f64,
+    max_pulses: u32,
+    end_index: usize,
+    record: bool,
+    ramp: Ramp,
+    shaft: i64,
+    /// The profile at the last step time, steps.
+    previous: f64,
+    pulses: Vec<Pulse>,
+    desired: Vec<f64>,
+    commanded: Vec<f64>,
+    tally: Tally,
+}
+
+impl JointTracker {
+    fn new(
+        motor: &StepperMotor,
+        max_pulses: u32,
+        end_index: usize,
+        grid: &Grid,
+        record: bool,
+    ) -> Self {
+        let resolution = motor.resolution();
+        let capacity = if record { grid.count } else { 0 };
+        Self {
+            resolution,
+            per_radian: 1.0 / resolution,
+            half_step: 0.5 * resolution * (1.0 + 1e-9),
+            max_pulses,
+            end_index,
+            record,
+            ramp: Ramp::at_rest(
+                0.0,
+                motor
+                    .max_step_rate()
+                    .min(f64::from(max_pulses) / grid.period),
+                motor.max_step_acceleration(),
+                grid.period,
+            ),
+            shaft: 0,
+            previous: 0.0,
+            pulses: Vec::new(),
+            desired: Vec::with_capacity(capacity),
+            commanded: Vec::with_capacity(capacity),
+            tally: Tally::new(),
+        }
+    }
+
+    /// Step time k at `time`, where the profile is at `position` rad (finite).
+    #[inline]
+    fn step(&mut self, k: usize, time: f64, position: f64, grid: &Grid) {
+        let target = position * self.per_radian;
+        if k == 0 {
+            // At rest on the nearest step.
+            self.ramp.position = target;
+            self.shaft = target.round() as i64;
+        } else {
+            if let Some(limit) = self.ramp.advance(self.previous, target) {
+                self.tally.limit(times_before(grid, k), limit);
+            }
+            let next = choose_step(self.shaft, self.ramp.position, self.max_pulses);
+            if next != self.shaft {
+                let direction = if next > self.shaft {
+                    Direction::Forward
+                } else {
+                    Direction::Reverse
+                };
+                let count = next.abs_diff(self.shaft) as u32;
+                self.pulses.push(Pulse {
+                    time: times_before(grid, k),
+                    direction,
+                    count,
+                });
+                self.tally.pulses(direction, count);
+                self.shaft = next;
+            }
+            let rate = self.ramp.rate.abs();
+            if rate > self.tally.peak_step_rate {
+                self.tally.peak_step_rate = rate;
+            }
+        }
+        self.previous = target;
+        let angle = self.shaft as f64 * self.resolution;
+        let error = position - angle;
+        let half_step = self.half_step + 4.0 * f64::EPSILON * position.abs();
+        self.tally.error(time, error, half_step);
+        if k == self.end_index {
+            self.tally.end_error = error;
+        }
+        self.tally.final_error = error;
+        if self.record {
+            self.desired.push(position);
+            self.commanded.push(angle);
+        }
+    }
+
+    /// The result after `count` step times.
+    fn finish(self, count: usize) -> JointTrack {
+        let tally = self.tally;
+        JointTrack {
+            pulses: self.pulses,
+            desired: self.desired,
+            commanded: self.commanded,
+            report: JointReport {
+                resolution: self.resolution,
+                max_error: tally.max_error,
+                max_error_time: tally.max_error_time,
+                rms_error: (tally.sum_squares / count as f64).sqrt(),
+                end_error: tally.end_error,
+                final_error: tally.final_error,
+                lagging_until: tally.lagging_until,
+                steps: tally.steps,
+                reversals: tally.reversals,
+                peak_step_rate: tally.peak_step_rate,
+                limit: tally.limit,
+            },
+        }
+    }
+}
+
+/// The step time before step k (k >= 1): when the pulses that reach step k are issued.
+#[inline]
+fn times_before(grid: &Grid, k: usize) -> f64 {
+    step_time(grid.start, grid.period, k - 1)
+}
