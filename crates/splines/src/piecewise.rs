@@ -93,9 +93,13 @@ impl<const K: usize> Profile for PiecewisePolynomial<K> {
         self.state_of_piece(self.piece_index(t), t)
     }
 
-    /// Walks the pieces with a [`Cursor`]: no search for increasing times.
+    /// Walks the pieces with a [`Cursor`] that starts at the first time's piece: one search
+    /// per call, none per sample for increasing times.
     fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
-        let mut cursor = self.cursor();
+        let mut cursor = Cursor {
+            spline: self,
+            index: times.first().map_or(0, |&t| self.piece_index(t)),
+        };
         for (slot, &t) in out.iter_mut().zip(times) {
             *slot = cursor.position(t);
         }

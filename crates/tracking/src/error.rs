@@ -33,6 +33,41 @@ pub enum TrackingError {
         /// The value given.
         value: f64,
     },
+    /// Motor figures that are each valid but combine into a zero, subnormal or infinite
+    /// quantity (a gear ratio of 1e308 makes the resolution underflow).
+    #[error("the motor's {what} is {value}, not a normal positive number")]
+    Degenerate {
+        /// The derived quantity.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A profile's position is too far from zero to count in steps exactly (beyond 2⁵³
+    /// steps).
+    #[error(
+        "joint {joint}'s profile is at {position} rad at t = {time} s, {steps} steps: beyond the 2^53 steps that count exactly"
+    )]
+    OutOfRange {
+        /// The joint (0-based).
+        joint: usize,
+        /// The time, s.
+        time: f64,
+        /// The position, rad.
+        position: f64,
+        /// The position in steps.
+        steps: f64,
+    },
+    /// The step times are too far from zero for f64 to space them evenly: the rounding unit
+    /// of the largest |time| exceeds a millionth of the step period.
+    #[error(
+        "step times up to {time} s cannot be spaced {period} s apart to a millionth of the period in f64; shift the profiles' time origin"
+    )]
+    ImpreciseTimes {
+        /// The latest step time, s.
+        time: f64,
+        /// The step period, s.
+        period: f64,
+    },
     /// No joint to track.
     #[error("no joint to track: give at least one profile and one motor")]
     NoJoints,
@@ -63,17 +98,19 @@ pub enum TrackingError {
         /// End minus start of the tracked span.
         span: f64,
     },
-    /// The span needs more step times than the tracker accepts.
+    /// The span needs more step times, summed over the joints, than the tracker accepts.
     #[error(
-        "{span} s at a step period of {period} s needs {ticks} step times, more than the limit {limit}"
+        "{span} s at a step period of {period} s for {joints} joints needs {step_times} step times, more than the limit {limit}"
     )]
     TooManySteps {
         /// The tracked span, s.
         span: f64,
         /// The step period, s.
         period: f64,
-        /// Step times needed.
-        ticks: f64,
+        /// The number of joints.
+        joints: usize,
+        /// Step times needed, summed over the joints.
+        step_times: f64,
         /// [`crate::MAX_STEP_TIMES`].
         limit: u64,
     },

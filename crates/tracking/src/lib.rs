@@ -50,7 +50,7 @@ pub use motor::StepperMotor;
 pub use report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking};
 pub use step::{Limit, choose_step};
 pub use table_iv::{PUMA560_GEAR_RATIOS, thesis_motors};
-pub use tracker::{MAX_STEP_TIMES, TrackingSettings, track};
+pub use tracker::{MAX_STEP_TIMES, MotorStart, TrackingSettings, track};
 
 /// The README's Rust blocks, compiled and run as doc tests: they use this crate and, as
 /// dev-dependencies, the profiles, kinematics, splines and Cartesian crates and nalgebra; the

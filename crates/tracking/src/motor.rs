@@ -55,13 +55,14 @@ impl StepperMotor {
                 value: 0.0,
             });
         }
-        Ok(Self {
+        Self {
             steps_per_revolution,
             max_speed: positive("maximum speed (rad/s)", max_speed)?,
             max_acceleration: positive("maximum acceleration (rad/s²)", max_acceleration)?,
             max_pulse_rate: positive("maximum pulse rate (Hz)", max_pulse_rate)?,
             gear_ratio: positive("gear ratio", gear_ratio)?,
-        })
+        }
+        .checked()
     }
 
     /// The motor of the thesis's Table IV, driving its joint directly (gear ratio 1): 400 steps
@@ -89,10 +90,32 @@ impl StepperMotor {
     /// [`TrackingError::NotPositive`] or [`TrackingError::NonFinite`] for a ratio that is not
     /// a positive number.
     pub fn with_gear_ratio(self, gear_ratio: f64) -> Result<Self, TrackingError> {
-        Ok(Self {
+        Self {
             gear_ratio: positive("gear ratio", gear_ratio)?,
             ..self
-        })
+        }
+        .checked()
+    }
+
+    /// Refuses figures that are each positive but together leave the tracker nothing finite to
+    /// work with: a resolution, steps per radian, step rate or step acceleration that is zero
+    /// (underflow), infinite (overflow) or subnormal.
+    fn checked(self) -> Result<Self, TrackingError> {
+        for (what, value) in [
+            ("resolution (rad per step)", self.resolution()),
+            ("steps per radian", 1.0 / self.resolution()),
+            ("maximum step rate (steps/s)", self.max_step_rate()),
+            ("1 / maximum step rate (s)", 1.0 / self.max_step_rate()),
+            (
+                "maximum step acceleration (steps/s²)",
+                self.max_step_acceleration(),
+            ),
+        ] {
+            if !value.is_normal() {
+                return Err(TrackingError::Degenerate { what, value });
+            }
+        }
+        Ok(self)
     }
 
     /// The same motor behind a gear ratio the caller knows to be positive and finite.
@@ -106,10 +129,11 @@ impl StepperMotor {
     /// [`TrackingError::NotPositive`] or [`TrackingError::NonFinite`] for a limit that is not
     /// a positive number.
     pub fn with_max_acceleration(self, max_acceleration: f64) -> Result<Self, TrackingError> {
-        Ok(Self {
+        Self {
             max_acceleration: positive("maximum acceleration (rad/s²)", max_acceleration)?,
             ..self
-        })
+        }
+        .checked()
     }
 
     /// Steps per motor revolution.
@@ -158,6 +182,31 @@ impl StepperMotor {
     #[must_use]
     pub fn max_step_rate(&self) -> f64 {
         self.max_pulse_rate.min(self.max_speed / self.step_angle())
+    }
+
+    /// The fastest step rate at step times `period` apart, steps/s: the lower of
+    /// [`max_step_rate`](Self::max_step_rate) and the whole pulses one step time can carry
+    /// (⌊maximum pulse rate · period⌋) per period. Equal to `max_step_rate` when the period is
+    /// a whole number of pulse intervals (the default period is one).
+    #[must_use]
+    pub fn max_step_rate_at(&self, period: f64) -> f64 {
+        self.max_step_rate()
+            .min(f64::from(self.pulses_per_step_time(period)) / period)
+    }
+
+    /// The whole pulses one step time of `period` s can carry without passing the maximum
+    /// pulse rate: ⌊rate · period⌋, with 8 ε of relative room for the rounding of a period
+    /// computed as 1 / rate.
+    #[must_use]
+    pub fn pulses_per_step_time(&self, period: f64) -> u32 {
+        let room = (self.max_pulse_rate * period * (1.0 + 8.0 * f64::EPSILON)).floor();
+        if room >= f64::from(u32::MAX) {
+            u32::MAX
+        } else if room >= 0.0 {
+            room as u32
+        } else {
+            0
+        }
     }
 
     /// The largest change of step rate, steps/s².

@@ -64,8 +64,13 @@ pub struct JointReport {
     pub steps: u64,
     /// Changes of direction between consecutive pulse trains.
     pub reversals: u64,
-    /// The highest step rate of the step generator, steps/s (never above the motor's maximum).
+    /// The highest step rate of the step generator, steps/s (never above
+    /// [`step_rate_limit`](Self::step_rate_limit)).
     pub peak_step_rate: f64,
+    /// The top step rate at this step period, steps/s: the motor's
+    /// [`max_step_rate_at`](crate::StepperMotor::max_step_rate_at) the period. "Within the
+    /// limits" means |q̇| ≤ this · resolution and |q̈| ≤ the motor's joint-side acceleration.
+    pub step_rate_limit: f64,
     /// Where a limit bound, or `None` if the joint followed its profile exactly.
     pub limit: Option<LimitReport>,
 }

@@ -7,8 +7,25 @@ use crate::motor::StepperMotor;
 use crate::report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking, step_time};
 use crate::step::{Limit, Ramp, choose_step};
 
-/// The most step times [`track`] accepts (5 000 s at 20 kHz).
-pub const MAX_STEP_TIMES: u64 = 100_000_000;
+/// The most step times [`track`] accepts, summed over the joints: 5·10⁷, six joints for 416 s
+/// at 20 kHz. It bounds the memory (at most 32 bytes per joint and step time: the recorded
+/// positions and a pulse train).
+pub const MAX_STEP_TIMES: u64 = 50_000_000;
+
+/// 2⁵³: the largest position, in steps, that f64 counts exactly.
+const EXACT_STEPS: f64 = 9_007_199_254_740_992.0;
+
+/// How a motor is moving at the first step time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MotorStart {
+    /// At rest (the default): a motor before its move. A profile that starts moving then
+    /// shows as an acceleration limit at the start.
+    #[default]
+    AtRest,
+    /// At the profile's velocity at the first step time (within the top rate): for a
+    /// trajectory picked up in motion.
+    Moving,
+}
 
 /// Step times sampled per call of [`Profile::sample_positions`] (a stack buffer).
 const BLOCK: usize = 256;
@@ -27,6 +44,9 @@ pub struct TrackingSettings {
     /// Whether to keep the desired and commanded positions of every step time (on by default;
     /// the pulse trains and reports are always kept).
     pub record_positions: bool,
+    /// How the motors are moving at the first step time (at rest by default). Each starts on
+    /// the step nearest its profile's start.
+    pub start: MotorStart,
 }
 
 impl Default for TrackingSettings {
@@ -35,6 +55,7 @@ impl Default for TrackingSettings {
             step_period: None,
             settle_time: 0.0,
             record_positions: true,
+            start: MotorStart::AtRest,
         }
     }
 }
@@ -43,13 +64,21 @@ impl Default for TrackingSettings {
 /// tₖ = t₀ + k·Δt, k = 0, 1, …, from the earliest profile start to the latest end (plus the
 /// settle time).
 ///
-/// Each motor starts at rest on the step nearest its profile's start. At each step time the
-/// tracker reads the shaft, takes the profile's position at the next step time and chooses,
-/// by [`choose_step`], among n pulses one way, n the other way and no step (the thesis's
-/// section 4.2). The target of that choice is the profile's position whenever the motor's
-/// step generator can reach it within the pulse-rate and acceleration limits; otherwise it is
-/// the nearest position the limits allow, and the report names the limit and where it bound
-/// (see [`crate::step`] for the step generator).
+/// Each motor starts on the step nearest its profile's start, at rest or moving
+/// ([`TrackingSettings::start`]). At each step time the tracker reads the shaft, takes the
+/// profile's position at the next step time and chooses, by [`choose_step`], among n pulses
+/// one way, n the other way and no step (the thesis's section 4.2). The target of that choice
+/// is the profile's position whenever the motor's step generator can reach it within the
+/// pulse-rate and acceleration limits. Otherwise the generator changes its rate as far towards
+/// the profile as the limits allow, with a catch-up law that brakes in time for a target that
+/// holds its speed, and the report names the limit and where it bound (see [`crate::step`]).
+///
+/// **Within the limits**, |q̇| ≤ [`JointReport::step_rate_limit`](crate::JointReport) ·
+/// resolution and |q̈| ≤ [`StepperMotor::joint_max_acceleration`], and starting at the
+/// profile's own speed, the shaft is within half a step of the profile at every step time.
+/// Rounding is allowed for up to 8 ε of the position per step time: a profile whose
+/// evaluation error is larger (a polynomial with huge cancelling coefficients) may show a
+/// spurious acceleration limit at the limit's edge.
 ///
 /// Profiles hold their end state outside their own time span, so joints with different spans
 /// share the step times.
@@ -61,7 +90,10 @@ impl Default for TrackingSettings {
 /// - [`TrackingError::StepPeriodTooShort`]: a period shorter than a motor's pulse interval;
 /// - [`TrackingError::EmptySpan`], [`TrackingError::TooManySteps`]: nothing, or too much, to
 ///   track;
-/// - [`TrackingError::NonFiniteProfile`]: a profile gave a NaN or infinite value.
+/// - [`TrackingError::ImpreciseTimes`]: step times so far from zero that f64 cannot space
+///   them evenly;
+/// - [`TrackingError::NonFiniteProfile`], [`TrackingError::OutOfRange`]: a profile gave a
+///   NaN or infinite value, or a position beyond 2⁵³ steps.
 ///
 /// A profile the motor cannot follow is not an error.
 ///
@@ -94,24 +126,26 @@ pub fn track<P: Profile>(
     }
     let period = match settings.step_period {
         Some(p) => positive("step period (s)", p)?,
-        None => motors
-            .iter()
-            .map(|m| 1.0 / m.max_step_rate())
-            .fold(0.0, f64::max),
+        None => positive(
+            "default step period (s)",
+            motors
+                .iter()
+                .map(|m| 1.0 / m.max_step_rate())
+                .fold(0.0, f64::max),
+        )?,
     };
     let settle = non_negative("settle time (s)", settings.settle_time)?;
     let mut max_pulses = Vec::with_capacity(motors.len());
     for (joint, motor) in motors.iter().enumerate() {
-        // Pulses one step time can hold; the 1e-9 forgives the rounding of 1/f·f.
-        let room = (motor.max_pulse_rate() * period + 1e-9).floor();
-        if room < 1.0 {
+        let room = motor.pulses_per_step_time(period);
+        if room == 0 {
             return Err(TrackingError::StepPeriodTooShort {
                 period,
                 minimum: 1.0 / motor.max_pulse_rate(),
                 joint,
             });
         }
-        max_pulses.push(room.min(f64::from(u32::MAX)) as u32);
+        max_pulses.push(room);
     }
     let mut start = f64::INFINITY;
     let mut end = f64::NEG_INFINITY;
@@ -132,14 +166,24 @@ pub fn track<P: Profile>(
     if span.is_nan() || span <= 0.0 {
         return Err(TrackingError::EmptySpan { span });
     }
-    // Intervals; the 1e-9 keeps a span that is a whole number of periods from gaining one.
-    let intervals = (span / period - 1e-9).ceil();
-    if intervals + 1.0 > MAX_STEP_TIMES as f64 {
+    // Intervals, at least one; the 1e-9 keeps a span that is a whole number of periods from
+    // gaining one.
+    let intervals = (span / period - 1e-9).ceil().max(1.0);
+    let step_times = (intervals + 1.0) * profiles.len() as f64;
+    if step_times > MAX_STEP_TIMES as f64 {
         return Err(TrackingError::TooManySteps {
             span,
             period,
-            ticks: intervals + 1.0,
+            joints: profiles.len(),
+            step_times,
             limit: MAX_STEP_TIMES,
+        });
+    }
+    let latest = start.abs().max((start + intervals * period).abs());
+    if latest * f64::EPSILON > 1e-6 * period {
+        return Err(TrackingError::ImpreciseTimes {
+            time: latest,
+            period,
         });
     }
     let grid = Grid {
@@ -155,13 +199,29 @@ pub fn track<P: Profile>(
     for (joint, ((profile, motor), max_pulses)) in
         profiles.iter().zip(motors).zip(max_pulses).enumerate()
     {
+        let initial_rate = match settings.start {
+            MotorStart::AtRest => 0.0,
+            MotorStart::Moving => {
+                let velocity = profile.velocity(grid.start);
+                if !velocity.is_finite() {
+                    return Err(TrackingError::NonFiniteProfile {
+                        joint,
+                        time: grid.start,
+                        value: velocity,
+                    });
+                }
+                velocity / motor.resolution()
+            }
+        };
         let mut tracker = JointTracker::new(
             motor,
             max_pulses,
+            initial_rate,
             grid.index_at_or_after(profile.end_time()),
             &grid,
             settings.record_positions,
         );
+        let farthest = EXACT_STEPS * motor.resolution();
         let mut block_start = 0;
         while block_start < grid.count {
             let len = BLOCK.min(grid.count - block_start);
@@ -169,11 +229,24 @@ pub fn track<P: Profile>(
                 *t = step_time(grid.start, grid.period, block_start + i);
             }
             profile.sample_positions(&times[..len], &mut positions[..len]);
-            if let Some(i) = positions[..len].iter().position(|p| !p.is_finite()) {
-                return Err(TrackingError::NonFiniteProfile {
-                    joint,
-                    time: times[i],
-                    value: positions[i],
+            if let Some(i) = positions[..len]
+                .iter()
+                .position(|p| !p.is_finite() || p.abs() > farthest)
+            {
+                let (time, position) = (times[i], positions[i]);
+                return Err(if position.is_finite() {
+                    TrackingError::OutOfRange {
+                        joint,
+                        time,
+                        position,
+                        steps: position / motor.resolution(),
+                    }
+                } else {
+                    TrackingError::NonFiniteProfile {
+                        joint,
+                        time,
+                        value: position,
+                    }
                 });
             }
             for i in 0..len {
@@ -222,10 +295,11 @@ struct Tally {
 }
 
 impl Tally {
-    fn new() -> Self {
+    /// Nothing counted yet; `start` is the first step time.
+    fn new(start: f64) -> Self {
         Self {
             max_error: 0.0,
-            max_error_time: 0.0,
+            max_error_time: start,
             sum_squares: 0.0,
             end_error: 0.0,
             final_error: 0.0,
@@ -290,6 +364,8 @@ struct JointTracker {
     end_index: usize,
     record: bool,
     ramp: Ramp,
+    /// The top step rate at this period, steps/s.
+    step_rate_limit: f64,
     shaft: i64,
     /// The profile at the last step time, steps.
     previous: f64,
@@ -300,15 +376,20 @@ struct JointTracker {
 }
 
 impl JointTracker {
+    /// `initial_rate` in steps/s (clamped to the top rate).
     fn new(
         motor: &StepperMotor,
         max_pulses: u32,
+        initial_rate: f64,
         end_index: usize,
         grid: &Grid,
         record: bool,
     ) -> Self {
         let resolution = motor.resolution();
         let capacity = if record { grid.count } else { 0 };
+        let max_rate = motor.max_step_rate_at(grid.period);
+        let mut ramp = Ramp::at_rest(0.0, max_rate, motor.max_step_acceleration(), grid.period);
+        ramp.rate = initial_rate.clamp(-max_rate, max_rate);
         Self {
             resolution,
             per_radian: 1.0 / resolution,
@@ -316,20 +397,14 @@ impl JointTracker {
             max_pulses,
             end_index,
             record,
-            ramp: Ramp::at_rest(
-                0.0,
-                motor
-                    .max_step_rate()
-                    .min(f64::from(max_pulses) / grid.period),
-                motor.max_step_acceleration(),
-                grid.period,
-            ),
+            ramp,
+            step_rate_limit: max_rate,
             shaft: 0,
             previous: 0.0,
             pulses: Vec::new(),
             desired: Vec::with_capacity(capacity),
             commanded: Vec::with_capacity(capacity),
-            tally: Tally::new(),
+            tally: Tally::new(grid.start),
         }
     }
 
@@ -399,6 +474,7 @@ impl JointTracker {
                 steps: tally.steps,
                 reversals: tally.reversals,
                 peak_step_rate: tally.peak_step_rate,
+                step_rate_limit: self.step_rate_limit,
                 limit: tally.limit,
             },
         }

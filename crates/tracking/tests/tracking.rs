@@ -342,7 +342,7 @@ fn bad_settings_and_profiles_are_refused() {
     let with = |step_period, settle_time| TrackingSettings {
         step_period,
         settle_time,
-        record_positions: true,
+        ..TrackingSettings::default()
     };
     let none: [Polynomial; 0] = [];
     assert_eq!(
