@@ -2,10 +2,10 @@
 //! joint), the target being <= 3 ms; and the thesis's own joint trajectory.
 #![allow(missing_docs)]
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use criterion::{Criterion, criterion_group, criterion_main};
-use knotpath_cartesian::{
-    THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate, thesis_arm,
-};
 use knotpath_profiles::Polynomial;
 use knotpath_splines::{EndState, QuarticSpline};
 use knotpath_tracking::{TrackingSettings, thesis_motors, track};
@@ -26,24 +26,6 @@ fn six_splines(fraction: f64) -> Vec<QuarticSpline> {
                 .map(|&t| amplitude * (1.0 - (pi * t).cos()))
                 .collect();
             QuarticSpline::procedure1(&times, &values, EndState::REST, EndState::REST)
-                .expect("valid knots")
-        })
-        .collect()
-}
-
-fn thesis_splines() -> Vec<QuarticSpline> {
-    let plan = approximate(
-        &thesis_arm(),
-        THESIS_CONFIGURATION,
-        &ThesisCycloid::thesis(),
-        &THESIS_TOLERANCES,
-        &knotpath_cartesian::Settings::default(),
-    )
-    .expect("the thesis case plans");
-    let times = plan.times();
-    (0..6)
-        .map(|j| {
-            QuarticSpline::procedure1(&times, &plan.joint(j), EndState::REST, EndState::REST)
                 .expect("valid knots")
         })
         .collect()
@@ -78,7 +60,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("six cubics, 1 s at 20 kHz, reports only", |b| {
         b.iter(|| track(black_box(&cubics), &motors, &reports_only).expect("tracks"))
     });
-    let thesis = thesis_splines();
+    let (_, thesis) = common::thesis_trajectory();
     c.bench_function("thesis joints (Procedure 1), 0.99 s at 20 kHz", |b| {
         b.iter(|| track(black_box(&thesis), &motors, &recorded).expect("tracks"))
     });

@@ -5,25 +5,14 @@
 //!
 //! `cargo run --release -p knotpath-tracking --example thesis_tracking`
 
-use knotpath_cartesian::{
-    Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate, thesis_arm,
-};
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use knotpath_profiles::Profile;
-use knotpath_splines::{EndState, QuarticSpline};
 use knotpath_tracking::{TrackingSettings, thesis_motors, track};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let plan = approximate(
-        &thesis_arm(),
-        THESIS_CONFIGURATION,
-        &ThesisCycloid::thesis(),
-        &THESIS_TOLERANCES,
-        &Settings::default(),
-    )?;
-    let times = plan.times();
-    let splines = (0..6)
-        .map(|j| QuarticSpline::procedure1(&times, &plan.joint(j), EndState::REST, EndState::REST))
-        .collect::<Result<Vec<_>, _>>()?;
+    let (plan, splines) = common::thesis_trajectory();
     let motors = thesis_motors();
     for settle in [0.0, 0.5] {
         let settings = TrackingSettings {

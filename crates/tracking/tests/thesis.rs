@@ -3,30 +3,15 @@
 //! (a) behind the PUMA 560's gears, the crate's default, and (b) driving each joint directly,
 //! as the thesis's text can also be read.
 
-use knotpath_cartesian::{
-    Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate, thesis_arm,
-};
+mod common;
+
 use knotpath_profiles::Profile;
-use knotpath_splines::{EndState, QuarticSpline};
+use knotpath_splines::QuarticSpline;
 use knotpath_tracking::{StepperMotor, Tracking, TrackingSettings, thesis_motors, track};
 use std::fmt::Write;
 
 fn thesis_splines() -> Vec<QuarticSpline> {
-    let plan = approximate(
-        &thesis_arm(),
-        THESIS_CONFIGURATION,
-        &ThesisCycloid::thesis(),
-        &THESIS_TOLERANCES,
-        &Settings::default(),
-    )
-    .expect("the thesis case plans");
-    let times = plan.times();
-    (0..6)
-        .map(|j| {
-            QuarticSpline::procedure1(&times, &plan.joint(j), EndState::REST, EndState::REST)
-                .expect("valid knots")
-        })
-        .collect()
+    common::thesis_trajectory().1
 }
 
 /// Peak |q'| and |q''| of a spline over the step times (from the spline, not the tracker).
