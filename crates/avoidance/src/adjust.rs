@@ -5,16 +5,16 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use knotpath_kinematics::{Sir1, wrap_angle};
 
-use crate::clearance::{LINKS, sphere_clearances};
+use crate::clearance::{LINKS, nan_min, sphere_clearances};
 use crate::obstacle::Sphere;
 use crate::plane::ArmPlane;
 
 /// Bisection steps for mode 1's offset: (the range's half-width) / 2⁶⁰, below rounding.
 const BISECTION_STEPS: usize = 60;
 
-/// The smallest of the link clearances.
+/// The smallest of the link clearances, NaN if any is.
 pub(crate) fn min(values: &[f64; LINKS]) -> f64 {
-    values.iter().copied().fold(f64::INFINITY, f64::min)
+    values.iter().copied().fold(f64::INFINITY, nan_min)
 }
 
 /// The azimuth of the sphere's centre as the arm's plane at `theta1` meets it, and θ1's
@@ -36,23 +36,26 @@ pub(crate) struct Adjuster<'a> {
 }
 
 impl Adjuster<'_> {
-    /// Whether the arm at `q` cuts the grown sphere.
+    /// Whether the arm at `q` cuts the grown sphere (or its clearance is not a number).
     pub(crate) fn collides(&self, q: &[f64; 3]) -> bool {
-        min(&sphere_clearances(self.arm, &self.grown, q)) < 0.0
+        let clearance = min(&sphere_clearances(self.arm, &self.grown, q));
+        clearance.is_nan() || clearance < 0.0
     }
 
     /// Whether link 1 (on the base axis) cuts the grown sphere, or the sphere reaches the
     /// axis: then no plane of the arm misses it.
     pub(crate) fn reaches_axis(&self, q: &[f64; 3]) -> bool {
-        sphere_clearances(self.arm, &self.grown, q)[0] < 0.0
-            || self.grown.radius >= self.grown.axis_distance()
+        let link1 = sphere_clearances(self.arm, &self.grown, q)[0];
+        link1.is_nan() || link1 < 0.0 || self.grown.radius >= self.grown.axis_distance()
     }
 
-    /// Mode 1: the least offset of θ1 from the centre's azimuth (or the opposite one, if the
-    /// arm's plane meets the sphere behind the axis), on the sample's side, at which every
-    /// link clears the grown sphere. At the range's edge asin(R/D) the plane touches the
-    /// sphere, so every link clears there; the offset is bisected between the sample's and
-    /// that edge, keeping the clear end. A sample exactly at the azimuth turns positive.
+    /// Mode 1: an offset of θ1 from the centre's azimuth (or the opposite one, if the arm's
+    /// plane meets the sphere behind the axis), on the sample's side, at which every link
+    /// clears the grown sphere. At the range's edge asin(R/D) the plane touches the sphere, so
+    /// every link clears there; the offset is bisected between the sample's and that edge,
+    /// keeping the clear end. That is the least such offset where the clearance grows with
+    /// the offset (for links reaching towards the centre; not always, since the circle's
+    /// centre d = D cos Δ moves too). A sample exactly at the azimuth turns positive.
     pub(crate) fn around(&self, q: [f64; 3]) -> [f64; 3] {
         let (azimuth, offset) = facing_offset(&self.grown, q[0]);
         let side = if offset < 0.0 { -1.0 } else { 1.0 };
@@ -73,20 +76,23 @@ impl Adjuster<'_> {
         at(hi)
     }
 
-    /// Mode 0: if link 2 hits, θ2 to the upper edge of its colliding directions (the
-    /// paper's θ2min, or where the elbow leaves the circle); then, from the new elbow, if
-    /// link 3 hits, θ3 likewise. `None` if a link starts inside the circle.
-    pub(crate) fn over(&self, q: [f64; 3]) -> Option<[f64; 3]> {
+    /// Mode 0: if link 2 hits, θ2 to the edge of its colliding directions that lifts it over
+    /// the disc (the paper's θ2min, or where the elbow leaves the circle); then, from the new
+    /// elbow, if link 3 hits, θ3 likewise. `Err(link)` if that link starts inside the circle.
+    pub(crate) fn over(&self, q: [f64; 3]) -> Result<[f64; 3], usize> {
         let (d1, a2, a3) = (self.arm.d1(), self.arm.a2(), self.arm.a3());
         let plane = ArmPlane::new(&self.grown, q[0]);
         let [theta1, mut theta2, mut theta3] = q;
         if plane.link2(d1, a2, theta2).hits {
-            theta2 = near(plane.theta2_over(d1, a2)?, theta2);
+            theta2 = near(plane.theta2_over(d1, a2).ok_or(2_usize)?, theta2);
         }
         if plane.link3(d1, a2, a3, theta2, theta3).hits {
-            theta3 = near(plane.theta3_over(d1, a2, a3, theta2)?, theta3);
+            theta3 = near(
+                plane.theta3_over(d1, a2, a3, theta2).ok_or(3_usize)?,
+                theta3,
+            );
         }
-        Some([theta1, theta2, theta3])
+        Ok([theta1, theta2, theta3])
     }
 
     /// The upper edges for `q` where its plane cuts the sphere, as (θ2 edge, θ3 edge from
@@ -124,6 +130,9 @@ struct Window {
     theta2: Option<f64>,
     /// The held θ3, if link 3 hits somewhere in the stretch (with θ2 held).
     theta3: Option<f64>,
+    /// +1 if "over" is counter-clockwise in the plane (the disc in front of the axis), −1 if
+    /// clockwise (behind it): held angles are extremes in that sense.
+    sense: f64,
 }
 
 impl Lift {
@@ -146,32 +155,33 @@ impl Lift {
         let last = times.len() - 1;
         let mut windows = Vec::new();
         for (n, &(first, end)) in stretches.iter().enumerate() {
-            let Some((theta2, theta3)) = held_pose(adjuster, &samples[first..=end]) else {
+            let sense = over_sense(&ArmPlane::new(&adjuster.grown, samples[first][0]));
+            let Some((theta2, theta3)) = held_pose(adjuster, &samples[first..=end], sense) else {
                 continue;
             };
             // The plane misses the sphere at the samples just outside the stretch: the pose
-            // is held from there, ramped over as long again as the stretch before and after
-            // (within the motion, and half-way to the next stretch at most).
+            // is held from there, ramped over as long again as the stretch before and after,
+            // within the motion and up to the split point half-way between this stretch and
+            // the next (the same point for both, so windows never overlap).
             let hold_start = times[first.saturating_sub(1)];
             let hold_end = times[(end + 1).min(last)];
             let length = (hold_end - hold_start).max(times[1] - times[0]);
-            let previous_end = if n == 0 {
+            let split_before = if n == 0 {
                 times[0]
             } else {
-                times[stretches[n - 1].1]
+                0.5 * (times[stretches[n - 1].1] + times[first])
             };
-            let next_start = stretches.get(n + 1).map_or(times[last], |s| times[s.0]);
+            let split_after = stretches
+                .get(n + 1)
+                .map_or(times[last], |next| 0.5 * (times[end] + times[next.0]));
             windows.push(Window {
-                ramp_in: (hold_start - length)
-                    .max(0.5 * (previous_end + hold_start))
-                    .max(times[0]),
+                ramp_in: (hold_start - length).max(split_before).min(hold_start),
                 hold_start,
                 hold_end,
-                ramp_out: (hold_end + length)
-                    .min(0.5 * (hold_end + next_start))
-                    .min(times[last]),
+                ramp_out: (hold_end + length).min(split_after).max(hold_end),
                 theta2,
                 theta3,
+                sense,
             });
         }
         Self { windows }
@@ -182,7 +192,7 @@ impl Lift {
         let Some(w) = self
             .windows
             .iter()
-            .find(|w| t > w.ramp_in && t < w.ramp_out)
+            .find(|w| (t > w.ramp_in && t < w.ramp_out) || (t >= w.hold_start && t <= w.hold_end))
         else {
             return q;
         };
@@ -193,11 +203,23 @@ impl Lift {
         } else {
             1.0
         };
+        let sense = w.sense;
         let raise = |own: f64, held: Option<f64>| {
-            held.map_or(own, |held| own + weight * (held.max(own) - own))
+            held.map_or(own, |held| own + weight * (beyond(held, own, sense) - own))
         };
         [q[0], raise(q[1], w.theta2), raise(q[2], w.theta3)]
     }
+}
+
+/// Of two angles, the one farther in the sense `sense` (+1 the larger, −1 the smaller).
+fn beyond(a: f64, b: f64, sense: f64) -> f64 {
+    if (a - b) * sense >= 0.0 { a } else { b }
+}
+
+/// +1 if turning a link over the disc is counter-clockwise in the plane (the disc in front
+/// of the base axis, as in the paper), −1 if clockwise (behind it).
+pub(crate) fn over_sense(plane: &ArmPlane) -> f64 {
+    if plane.reach >= 0.0 { 1.0 } else { -1.0 }
 }
 
 /// 3u² − 2u³ on [0, 1].
@@ -206,33 +228,37 @@ fn smoothstep(u: f64) -> f64 {
     u * u * (3.0 - 2.0 * u)
 }
 
-/// The pose held over one stretch: θ2 the highest upper edge of link 2 over the stretch's
-/// samples if link 2 hits at any of them, then θ3 likewise from the elbows of the raised θ2.
-/// `None` if no link hits in the stretch.
-fn held_pose(adjuster: &Adjuster<'_>, samples: &[[f64; 3]]) -> Option<(Option<f64>, Option<f64>)> {
+/// The pose held over one stretch: θ2 the farthest "over" edge of link 2 over the stretch's
+/// samples (in the sense `sense`) if link 2 hits at any of them, then θ3 likewise from the
+/// elbows of the raised θ2. `None` if no link hits in the stretch.
+fn held_pose(
+    adjuster: &Adjuster<'_>,
+    samples: &[[f64; 3]],
+    sense: f64,
+) -> Option<(Option<f64>, Option<f64>)> {
     let (d1, a2, a3) = (adjuster.arm.d1(), adjuster.arm.a2(), adjuster.arm.a3());
     let hits2 = samples.iter().any(|q| {
         ArmPlane::new(&adjuster.grown, q[0])
             .link2(d1, a2, q[1])
             .hits
     });
-    let theta2 = hits2.then(|| {
-        samples
-            .iter()
-            .filter_map(|q| adjuster.edges(q, q[1]).0)
-            .fold(f64::NEG_INFINITY, f64::max)
-    });
-    let raised = |q: &[f64; 3]| theta2.map_or(q[1], |held| held.max(q[1]));
+    let farthest = |edges: &mut dyn Iterator<Item = f64>| {
+        edges.fold(f64::NEG_INFINITY * sense, |a, b| beyond(a, b, sense))
+    };
+    let theta2 =
+        hits2.then(|| farthest(&mut samples.iter().filter_map(|q| adjuster.edges(q, q[1]).0)));
+    let raised = |q: &[f64; 3]| theta2.map_or(q[1], |held| beyond(held, q[1], sense));
     let hits3 = samples.iter().any(|q| {
         ArmPlane::new(&adjuster.grown, q[0])
             .link3(d1, a2, a3, raised(q), q[2])
             .hits
     });
     let theta3 = hits3.then(|| {
-        samples
-            .iter()
-            .filter_map(|q| adjuster.edges(q, raised(q)).1)
-            .fold(f64::NEG_INFINITY, f64::max)
+        farthest(
+            &mut samples
+                .iter()
+                .filter_map(|q| adjuster.edges(q, raised(q)).1),
+        )
     });
     (hits2 || hits3).then_some((theta2, theta3))
 }

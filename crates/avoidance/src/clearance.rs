@@ -16,8 +16,25 @@ pub const LINKS: usize = 3;
 /// The fewest uniform samples [`verify`] accepts.
 pub const MIN_VERIFY_SAMPLES: usize = 1000;
 
+/// The most uniform samples [`verify`] accepts.
+pub const MAX_VERIFY_SAMPLES: usize = 10_000_000;
+
 /// How many times [`verify`] may halve one sample interval to certify it.
 pub const MAX_HALVINGS: u32 = 24;
+
+/// How many instants [`verify`] may add by halving, per uniform sample: a link that stays on
+/// the surface while it moves (clearance 0 at every instant) can never be certified by
+/// halving, and this budget stops the attempt.
+pub const HALVING_BUDGET_PER_SAMPLE: usize = 16;
+
+/// The smaller of two values, NaN if either is (`f64::min` would drop the NaN).
+pub(crate) fn nan_min(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.min(b)
+    }
+}
 
 /// Every link's signed clearance (m, negative inside) in one pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,15 +47,18 @@ pub struct PoseClearance {
 }
 
 impl PoseClearance {
-    /// The smallest sphere clearance and its link (1-based).
+    /// The smallest sphere clearance and its link (1-based); NaN if one is.
     #[must_use]
     pub fn worst_sphere(&self) -> (usize, f64) {
         worst(&self.sphere)
     }
 }
 
-/// The smallest entry and its 1-based index.
+/// The smallest entry and its 1-based index; the first NaN if there is one.
 fn worst(values: &[f64; LINKS]) -> (usize, f64) {
+    if let Some(k) = values.iter().position(|v| v.is_nan()) {
+        return (k + 1, f64::NAN);
+    }
     values
         .iter()
         .enumerate()
@@ -74,13 +94,34 @@ pub struct Extremum {
 }
 
 impl Extremum {
-    const NONE: Self = Self {
+    pub(crate) const NONE: Self = Self {
         value: f64::INFINITY,
         time: f64::NAN,
     };
 
+    /// No maximum yet.
+    const NONE_ABOVE: Self = Self {
+        value: f64::NEG_INFINITY,
+        time: f64::NAN,
+    };
+
+    /// Raises to `value` if larger; a NaN `value` sticks.
+    fn raise(&mut self, value: f64, time: f64) {
+        if self.value.is_nan() {
+            return;
+        }
+        if value > self.value || value.is_nan() {
+            *self = Self { value, time };
+        }
+    }
+
+    /// Lowers to `value` if smaller; a NaN `value` sticks, so a non-finite pose is never
+    /// hidden.
     fn lower(&mut self, value: f64, time: f64) {
-        if value < self.value {
+        if self.value.is_nan() {
+            return;
+        }
+        if value < self.value || value.is_nan() {
             *self = Self { value, time };
         }
     }
@@ -107,8 +148,11 @@ pub struct Verification {
     pub samples: usize,
     /// Per link (index 0 is link 1).
     pub links: [LinkClearance; LINKS],
-    /// Each joint's sampled range (min, max), rad.
-    pub joint_range: [(f64, f64); 3],
+    /// Each joint's sampled range (min, max), rad, with when each is reached.
+    pub joint_range: [(Extremum, Extremum); 3],
+    /// Whether the halving budget ([`HALVING_BUDGET_PER_SAMPLE`]) ran out, leaving some
+    /// intervals with a negative bound although every sample is clear.
+    pub budget_spent: bool,
 }
 
 impl Verification {
@@ -124,17 +168,18 @@ impl Verification {
         self.least(|l| l.cube)
     }
 
-    /// The certified lower bound on every link's sphere clearance over the span.
+    /// The certified lower bound on every link's sphere clearance over the span (NaN if a
+    /// sample was not finite).
     #[must_use]
     pub fn certified(&self) -> f64 {
         self.links
             .iter()
             .map(|l| l.certified)
-            .fold(f64::INFINITY, f64::min)
+            .fold(f64::INFINITY, nan_min)
     }
 
     /// Whether no link comes inside the sphere at any instant of the span (the certified
-    /// bound is non-negative), hence none inside the cube.
+    /// bound is non-negative, and not NaN), hence none inside the cube.
     #[must_use]
     pub fn is_clear(&self) -> bool {
         self.certified() >= 0.0
@@ -190,10 +235,13 @@ impl fmt::Display for Verification {
 /// √(((a2 + a3) θ̇1)² + (a2 |θ̇2| + a3 (|θ̇2| + |θ̇3|))²). An interval whose bound is negative
 /// while both its ends are clear is halved (up to [`MAX_HALVINGS`] times). The least bound
 /// over the intervals is the certified clearance: if it is non-negative, no link touches the
-/// sphere anywhere on the span, and so none the cube inside it.
+/// sphere anywhere on the span, and so none the cube inside it. At most
+/// [`HALVING_BUDGET_PER_SAMPLE`] instants per uniform sample are added in all. A pose or
+/// bound that is not finite makes the certified clearance NaN, never clear.
 ///
 /// # Errors
-/// Fewer than [`MIN_VERIFY_SAMPLES`] samples, or a trajectory without three joints.
+/// Fewer than [`MIN_VERIFY_SAMPLES`] or more than [`MAX_VERIFY_SAMPLES`] samples, or a
+/// trajectory without three joints.
 pub fn verify(
     arm: &Sir1,
     obstacle: &Obstacle,
@@ -204,6 +252,13 @@ pub fn verify(
         return Err(AvoidanceError::TooFew {
             name: "verification samples",
             needed: MIN_VERIFY_SAMPLES,
+            given: samples,
+        });
+    }
+    if samples > MAX_VERIFY_SAMPLES {
+        return Err(AvoidanceError::TooMany {
+            name: "verification samples",
+            limit: MAX_VERIFY_SAMPLES,
             given: samples,
         });
     }
@@ -223,9 +278,12 @@ pub fn verify(
             cube: Extremum::NONE,
             certified: f64::INFINITY,
         }; LINKS],
-        joint_range: [(f64::INFINITY, f64::NEG_INFINITY); 3],
+        joint_range: [(Extremum::NONE, Extremum::NONE_ABOVE); 3],
         samples: 0,
     };
+    let budget = samples.saturating_mul(HALVING_BUDGET_PER_SAMPLE);
+    let mut budget_spent = false;
+    let mut added = 0_usize;
     let at = |i: usize| t0 + (tf - t0) * i as f64 / samples as f64;
     let mut previous = check.sample(t0);
     let mut stack = Vec::new();
@@ -242,7 +300,12 @@ pub fn verify(
                     split = true;
                 }
             }
+            if split && added >= budget {
+                budget_spent = true;
+                split = false;
+            }
             if split {
+                added += 1;
                 let m = 0.5 * (a + b);
                 let cm = check.sample(m);
                 stack.push((m, cm, b, cb, depth + 1));
@@ -251,7 +314,7 @@ pub fn verify(
                 for k in 0..LINKS {
                     let lower = 0.5 * (ca[k] + cb[k] - bound[k] * (b - a));
                     let link = &mut check.links[k];
-                    link.certified = link.certified.min(lower).min(ca[k]).min(cb[k]);
+                    link.certified = nan_min(nan_min(link.certified, lower), nan_min(ca[k], cb[k]));
                 }
             }
         }
@@ -262,6 +325,7 @@ pub fn verify(
         samples: check.samples,
         links: check.links,
         joint_range: check.joint_range,
+        budget_spent,
     })
 }
 
@@ -271,7 +335,7 @@ struct Checker<'a> {
     obstacle: &'a Obstacle,
     trajectory: &'a ViaPointTrajectory,
     links: [LinkClearance; LINKS],
-    joint_range: [(f64, f64); 3],
+    joint_range: [(Extremum, Extremum); 3],
     samples: usize,
 }
 
@@ -281,8 +345,8 @@ impl Checker<'_> {
         let mut q = [0.0; 3];
         self.trajectory.positions_into(t, &mut q);
         for (range, &value) in self.joint_range.iter_mut().zip(&q) {
-            range.0 = range.0.min(value);
-            range.1 = range.1.max(value);
+            range.0.lower(value, t);
+            range.1.raise(value, t);
         }
         let pose = pose_clearance(self.arm, self.obstacle, &q);
         for (k, link) in self.links.iter_mut().enumerate() {

@@ -20,7 +20,7 @@ pub fn segment_point_distance(a: &Point3<f64>, b: &Point3<f64>, p: &Point3<f64>)
 /// The signed distance from the segment [a, b] to the axis-aligned cube [−h, h]³ centred at
 /// the origin (a and b in the cube's frame): the Euclidean distance when the segment misses
 /// the cube, else minus the depth of its deepest point (the distance from that point to the
-/// nearest face), so 0 is contact.
+/// nearest face), so 0 is contact. NaN if an end is not finite.
 ///
 /// Both parts are exact. Inside, the depth at a + s(b − a) is h − max_i |a_i + s (b_i − a_i)|,
 /// whose maximum over s ∈ [0, 1] is at an end or where two of the six lines ±(a_i + s d_i)
@@ -28,10 +28,18 @@ pub fn segment_point_distance(a: &Point3<f64>, b: &Point3<f64>, p: &Point3<f64>)
 /// parameters where a coordinate crosses ±h; each piece's minimum is closed form.
 #[must_use]
 pub fn segment_cube_signed_distance(a: &Vector3<f64>, b: &Vector3<f64>, h: f64) -> f64 {
+    if !a.iter().chain(b.iter()).all(|x| x.is_finite()) {
+        return f64::NAN;
+    }
     let d = b - a;
-    let deepest = min_max_abs(a, &d);
-    if deepest <= h {
-        return deepest - h;
+    // A segment farther from the centre than the corners (√3 h) misses the cube.
+    let origin = Point3::origin();
+    let corner = 3_f64.sqrt() * h;
+    if segment_point_distance(&Point3::from(*a), &Point3::from(*b), &origin) <= corner {
+        let deepest = min_max_abs(a, &d);
+        if deepest <= h {
+            return deepest - h;
+        }
     }
     outside_distance(a, &d, h)
 }

@@ -29,8 +29,9 @@ impl fmt::Display for End {
 /// Why one mode of the planner found no path.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Failure {
-    /// Mode 1 (around): within one stretch of collision the straight path's θ1 crosses the
-    /// obstacle's azimuth, so no change of θ1 alone can keep the arm beside the sphere.
+    /// Mode 1 (around): within one stretch where the arm comes within the margin of the
+    /// sphere, the straight path's θ1 crosses the obstacle's azimuth, so no change of θ1
+    /// alone can keep the arm beside the sphere.
     CrossesAzimuth {
         /// A time (s) inside the stretch where the crossing happens.
         time: f64,
@@ -52,6 +53,20 @@ pub enum Failure {
         /// When (s).
         time: f64,
     },
+    /// Mode 0 (over): a link starts inside the grown sphere's circle, so no turn of it clears
+    /// (an internal safeguard: link 2 is cleared first, which clears the elbow).
+    Inside {
+        /// The link (2 or 3).
+        link: usize,
+        /// When (s).
+        time: f64,
+    },
+    /// The fitted trajectory or a clearance along it is not finite (an overflow of extreme
+    /// input), so nothing can be certified.
+    NotFinite {
+        /// Refinement rounds done.
+        refinements: usize,
+    },
     /// The fitted trajectory still comes closer to the sphere than allowed after the
     /// planner's refinements (the adjusted via points jump from one side of the obstacle to
     /// the other, or the splines between them cut it).
@@ -70,7 +85,8 @@ impl fmt::Display for Failure {
         match *self {
             Self::CrossesAzimuth { time } => write!(
                 f,
-                "θ1 crosses the obstacle's azimuth at t = {time} s while the arm collides"
+                "θ1 crosses the obstacle's azimuth at t = {time} s while the arm is within the \
+                 margin of the sphere"
             ),
             Self::MarginReachesAxis { distance, radius } => write!(
                 f,
@@ -79,8 +95,15 @@ impl fmt::Display for Failure {
             ),
             Self::JointLimit { joint, value, time } => write!(
                 f,
-                "joint {} would be {value} rad at t = {time} s, outside its limits",
+                "θ{} would be {value} rad at t = {time} s, outside its limits",
                 joint + 1
+            ),
+            Self::Inside { link, time } => {
+                write!(f, "link {link} starts inside the sphere at t = {time} s")
+            }
+            Self::NotFinite { refinements } => write!(
+                f,
+                "the trajectory is not finite (overflow) after {refinements} refinements"
             ),
             Self::Collides {
                 clearance,
@@ -127,6 +150,30 @@ pub enum AvoidanceError {
         value: f64,
     },
 
+    /// A count above its maximum.
+    #[error("{name} must be at most {limit}, got {given}")]
+    TooMany {
+        /// Which count.
+        name: &'static str,
+        /// Largest value accepted.
+        limit: usize,
+        /// Value given.
+        given: usize,
+    },
+
+    /// A value outside the range the arithmetic can carry.
+    #[error("{name} must be within [{lower:e}, {upper:e}], got {value:e}")]
+    OutOfRange {
+        /// Which argument.
+        name: &'static str,
+        /// Smallest value accepted.
+        lower: f64,
+        /// Largest value accepted.
+        upper: f64,
+        /// The value given.
+        value: f64,
+    },
+
     /// A count below its minimum.
     #[error("{name} must be at least {needed}, got {given}")]
     TooFew {
@@ -159,7 +206,7 @@ pub enum AvoidanceError {
     },
 
     /// The arm at the start or goal already cuts the sphere: the obstacle swallows it.
-    #[error("the arm at the {end} cuts the sphere: link {link} is {clearance} m from its surface")]
+    #[error("the arm at the {end} cuts the sphere: link {link} is {} m inside it", -clearance)]
     Blocked {
         /// Start or goal.
         end: End,

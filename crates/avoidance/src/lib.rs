@@ -49,12 +49,12 @@ mod planner;
 mod search;
 
 pub use clearance::{
-    Extremum, LINKS, LinkClearance, MAX_HALVINGS, MIN_VERIFY_SAMPLES, PoseClearance, Verification,
-    pose_clearance, verify,
+    Extremum, HALVING_BUDGET_PER_SAMPLE, LINKS, LinkClearance, MAX_HALVINGS, MAX_VERIFY_SAMPLES,
+    MIN_VERIFY_SAMPLES, PoseClearance, Verification, pose_clearance, verify,
 };
 pub use error::{AvoidanceError, End, Failure};
 pub use obstacle::{Cube, Obstacle, Sphere};
 pub use planner::{
-    Adjustment, DEFAULT_MARGIN_RATIO, MAX_VIA_POINTS, MIN_SAMPLES, Mode, ModeChoice, Plan,
-    Settings, ViaPoint, plan, plan_points, straight_path,
+    Adjustment, DEFAULT_MARGIN_RATIO, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES,
+    Mode, ModeChoice, Plan, Settings, ViaPoint, plan, plan_points, straight_path,
 };

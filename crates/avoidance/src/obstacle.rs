@@ -76,9 +76,11 @@ impl Cube {
     }
 
     /// The same cube turned by `rotation` about its centre (its axes are the rotated x, y, z).
+    /// The quaternion is normalised again, so one built with `new_unchecked` from a
+    /// non-unit quaternion still rotates.
     ///
     /// # Errors
-    /// A rotation with non-finite components.
+    /// A rotation with non-finite components, or of zero norm.
     pub fn with_rotation(mut self, rotation: UnitQuaternion<f64>) -> Result<Self, AvoidanceError> {
         for (name, value) in ["rotation i", "rotation j", "rotation k", "rotation w"]
             .into_iter()
@@ -86,7 +88,9 @@ impl Cube {
         {
             finite(name, *value)?;
         }
-        self.rotation = rotation;
+        let norm = rotation.coords.norm();
+        positive("rotation norm", norm)?;
+        self.rotation = UnitQuaternion::new_unchecked(rotation.into_inner() / norm);
         Ok(self)
     }
 

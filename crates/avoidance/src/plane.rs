@@ -167,25 +167,34 @@ impl ArmPlane {
         (distance > r).then(|| beta + (r / distance).asin() - theta2)
     }
 
-    /// The smallest counter-clockwise turn of link 2 that clears the disc: the upper edge of
-    /// the directions in which the link (of length a2) hits it, β₂ + w with β₂ = −δ and
+    /// The smallest turn of link 2 over the disc that clears it: the edge of the directions in
+    /// which the link (of length a2) hits it, β₂ ± w with β₂ = −δ and
     /// w = asin(r/D′) (the paper's θ2min, tangent) when the tangent point is within reach
     /// (a2 ≥ √(D′² − r²)), else w = acos((a2² + D′² − r²)/(2 a2 D′)), where the elbow leaves
-    /// the circle (the paper's K2 = a2). Returned as an absolute direction; `None` if the plane
-    /// misses the sphere, the shoulder is inside the circle, or link 2 cannot reach it.
+    /// the circle (the paper's K2 = a2). "Over" is the upper edge, + w (counter-clockwise in
+    /// (ρ, z), the paper's case), when the disc is in front of the base axis (d ≥ 0), and the
+    /// lower edge, − w (clockwise, which lifts a link reaching backwards), when it is behind.
+    /// Returned as an absolute direction; `None` if the plane misses the sphere, the shoulder
+    /// is inside the circle, or link 2 cannot reach it.
     #[must_use]
     pub fn theta2_over(&self, d1: f64, a2: f64) -> Option<f64> {
         let r = self.radius?;
         let (distance, delta) = self.shoulder_view(d1);
-        upper_edge(distance, -delta, a2, r)
+        over_edge(distance, -delta, a2, r, self.sense())
     }
 
-    /// The same for link 3 from the elbow of `theta2`: returned as θ3 (relative to link 2).
+    /// The same for link 3 from the elbow of `theta2` (the same sense): returned as θ3
+    /// (relative to link 2).
     #[must_use]
     pub fn theta3_over(&self, d1: f64, a2: f64, a3: f64, theta2: f64) -> Option<f64> {
         let r = self.radius?;
         let (distance, beta) = self.elbow_view(d1, a2, theta2);
-        upper_edge(distance, beta, a3, r).map(|direction| direction - theta2)
+        over_edge(distance, beta, a3, r, self.sense()).map(|direction| direction - theta2)
+    }
+
+    /// +1 when the disc is in front of the base axis (d ≥ 0), −1 behind.
+    fn sense(&self) -> f64 {
+        if self.reach >= 0.0 { 1.0 } else { -1.0 }
     }
 
     /// A link from `start` (ρ, z) in direction `angle` of length `length` against the disc.
@@ -220,16 +229,16 @@ fn elbow(d1: f64, a2: f64, theta2: f64) -> [f64; 2] {
 }
 
 /// From a start `distance` from the disc's centre in direction `towards`, a link of length
-/// `length` hits the disc of radius `r` for directions within w of `towards`; the upper edge
-/// towards + w. A start on the circle (within rounding, one part in 10¹²) has w = π/2, the
-/// tangent there; `None` if the start is inside, or if the link is too short to reach the
-/// disc in any direction (distance − r ≥ length).
-fn upper_edge(distance: f64, towards: f64, length: f64, r: f64) -> Option<f64> {
+/// `length` hits the disc of radius `r` for directions within w of `towards`; the edge
+/// towards + `sense` · w. A start on the circle (within rounding, one part in 10¹²) has
+/// w = π/2, the tangent there; `None` if the start is inside, or if the link is too short to
+/// reach the disc in any direction (distance − r ≥ length).
+fn over_edge(distance: f64, towards: f64, length: f64, r: f64, sense: f64) -> Option<f64> {
     if distance - r >= length {
         return None;
     }
     if distance <= r {
-        return (distance >= r * (1.0 - ON_CIRCLE)).then_some(towards + FRAC_PI_2);
+        return (distance >= r * (1.0 - ON_CIRCLE)).then_some(towards + sense * FRAC_PI_2);
     }
     let tangent_reach = (distance * distance - r * r).sqrt();
     let half_width = if length >= tangent_reach {
@@ -239,7 +248,7 @@ fn upper_edge(distance: f64, towards: f64, length: f64, r: f64) -> Option<f64> {
             .clamp(-1.0, 1.0)
             .acos()
     };
-    Some(towards + half_width)
+    Some(towards + sense * half_width)
 }
 
 /// The position in space of the plane point (ρ, z) at θ1.

@@ -35,8 +35,16 @@ pub const DEFAULT_MARGIN_RATIO: f64 = 0.05;
 /// The fewest intervals the straight path is sampled in.
 pub const MIN_SAMPLES: usize = 2;
 
-/// The most via points a plan may grow to by refinement.
+/// The most via points a plan may grow to by refinement (and the most intervals the straight
+/// path may be sampled in).
 pub const MAX_VIA_POINTS: usize = 1 << 14;
+
+/// The shortest duration accepted (s): below it the cubics' coefficients (∝ 1/T³) lose
+/// their range.
+pub const MIN_DURATION: f64 = 1e-6;
+
+/// The longest duration accepted (s).
+pub const MAX_DURATION: f64 = 1e6;
 
 /// The paper's two modes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -74,7 +82,8 @@ pub enum ModeChoice {
 pub struct Settings {
     /// The mode.
     pub mode: ModeChoice,
-    /// Duration of the motion (s). The paper gives none; 1 s by default.
+    /// Duration of the motion (s), within [`MIN_DURATION`], [`MAX_DURATION`]. The paper gives
+    /// none; 1 s by default.
     pub duration: f64,
     /// Intervals the straight path is sampled in (its samples become the via points).
     pub samples: usize,
@@ -142,7 +151,9 @@ pub struct Plan {
     pub via_points: Vec<ViaPoint>,
     /// The via-point cubics through them, all joints with common times.
     pub trajectory: ViaPointTrajectory,
-    /// The dense check of the straight path (the path without the obstacle).
+    /// The straight joint path: the path without the obstacle.
+    pub straight_path: ViaPointTrajectory,
+    /// The dense check of the straight path.
     pub straight: Verification,
     /// The dense check of the planned trajectory: certified clear.
     pub verification: Verification,
@@ -178,7 +189,8 @@ pub fn straight_path(
 /// Bad settings or joints; [`AvoidanceError::SphereAroundAxis`] when D ≤ R;
 /// [`AvoidanceError::Blocked`] when the arm at the start or goal cuts the sphere;
 /// [`AvoidanceError::CannotPass`] or [`AvoidanceError::NoPath`] when no mode finds a path
-/// with a non-negative certified clearance.
+/// with a non-negative certified clearance. (If no mode keeps the margin but the straight
+/// path is itself certified clear, that path is the plan, with `mode: None`.)
 pub fn plan(
     arm: &Sir1,
     obstacle: &Obstacle,
@@ -189,66 +201,80 @@ pub fn plan(
     let problem = Problem::new(arm, obstacle, start, goal, settings)?;
     let straight = verify(arm, obstacle, &problem.straight, settings.verify_samples)?;
     if !problem.any_sample_collides() && straight.is_clear() {
-        let via_points = [(0.0, start), (settings.duration, goal)]
-            .map(|(time, joints)| ViaPoint {
-                time,
-                joints,
-                straight: joints,
-                adjustment: Adjustment::Kept,
-            })
-            .to_vec();
-        return Ok(Plan {
-            mode: None,
-            held: false,
-            via_points,
-            trajectory: problem.straight.clone(),
-            verification: straight.clone(),
-            straight,
-            refinements: 0,
-            margin: problem.margin,
-            configurations: None,
-        });
+        return Ok(unadjusted(&problem, straight));
     }
     let first = match settings.mode {
         ModeChoice::Only(mode) => mode,
         ModeChoice::Auto => problem.decide(),
     };
-    let found = match (settings.mode, problem.attempt(first)) {
-        (_, Ok(found)) => found,
-        (ModeChoice::Only(mode), Err(failure)) => {
-            return Err(AvoidanceError::CannotPass { mode, failure });
-        }
-        (ModeChoice::Auto, Err(failure)) => {
-            let second = match first {
-                Mode::Around => Mode::Over,
-                Mode::Over => Mode::Around,
-            };
-            match problem.attempt(second) {
-                Ok(found) => return Ok(assemble(second, found, straight, problem.margin)),
-                Err(other) => {
-                    let (around, over) = match first {
-                        Mode::Around => (failure, other),
-                        Mode::Over => (other, failure),
-                    };
-                    return Err(AvoidanceError::NoPath { around, over });
+    let error = match problem.attempt(first) {
+        Ok(found) => return Ok(assemble(first, found, &problem, straight)),
+        Err(failure) => match settings.mode {
+            ModeChoice::Only(mode) => AvoidanceError::CannotPass { mode, failure },
+            ModeChoice::Auto => {
+                let second = match first {
+                    Mode::Around => Mode::Over,
+                    Mode::Over => Mode::Around,
+                };
+                match problem.attempt(second) {
+                    Ok(found) => return Ok(assemble(second, found, &problem, straight)),
+                    Err(other) => {
+                        let (around, over) = match first {
+                            Mode::Around => (failure, other),
+                            Mode::Over => (other, failure),
+                        };
+                        AvoidanceError::NoPath { around, over }
+                    }
                 }
             }
-        }
+        },
     };
-    Ok(assemble(first, found, straight, problem.margin))
+    // No mode keeps the margin, but the straight path itself may be certified clear.
+    if straight.is_clear() {
+        return Ok(unadjusted(&problem, straight));
+    }
+    Err(error)
+}
+
+/// The straight path as the plan.
+fn unadjusted(problem: &Problem<'_>, straight: Verification) -> Plan {
+    let via_points = [0.0, problem.duration()]
+        .map(|time| {
+            let joints = problem.straight_at(time);
+            ViaPoint {
+                time,
+                joints,
+                straight: joints,
+                adjustment: Adjustment::Kept,
+            }
+        })
+        .to_vec();
+    Plan {
+        mode: None,
+        held: false,
+        via_points,
+        trajectory: problem.straight.clone(),
+        straight_path: problem.straight.clone(),
+        verification: straight.clone(),
+        straight,
+        refinements: 0,
+        margin: problem.margin,
+        configurations: None,
+    }
 }
 
 /// A plan from a successful attempt.
-fn assemble(mode: Mode, found: Found, straight: Verification, margin: f64) -> Plan {
+fn assemble(mode: Mode, found: Found, problem: &Problem<'_>, straight: Verification) -> Plan {
     Plan {
         mode: Some(mode),
         held: found.held,
         via_points: found.via_points,
         trajectory: found.trajectory,
+        straight_path: problem.straight.clone(),
         straight,
         verification: found.verification,
         refinements: found.refinements,
-        margin,
+        margin: problem.margin,
         configurations: None,
     }
 }

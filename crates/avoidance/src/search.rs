@@ -12,8 +12,8 @@ use crate::error::{AvoidanceError, End, Failure, non_negative, positive};
 use crate::obstacle::Obstacle;
 use crate::plane::theta1_half_range;
 use crate::planner::{
-    Adjustment, DEFAULT_MARGIN_RATIO, MAX_VIA_POINTS, MIN_SAMPLES, Mode, Settings, ViaPoint,
-    straight_path,
+    Adjustment, DEFAULT_MARGIN_RATIO, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES,
+    Mode, Settings, ViaPoint, straight_path,
 };
 
 /// Samples per via interval when looking for the intervals to halve.
@@ -59,7 +59,22 @@ impl<'a> Problem<'a> {
         goal: [f64; 3],
         settings: &'a Settings,
     ) -> Result<Self, AvoidanceError> {
-        positive("duration", settings.duration)?;
+        let duration = positive("duration", settings.duration)?;
+        if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
+            return Err(AvoidanceError::OutOfRange {
+                name: "duration",
+                lower: MIN_DURATION,
+                upper: MAX_DURATION,
+                value: duration,
+            });
+        }
+        if settings.samples > MAX_VIA_POINTS {
+            return Err(AvoidanceError::TooMany {
+                name: "samples",
+                limit: MAX_VIA_POINTS,
+                given: settings.samples,
+            });
+        }
         if settings.samples < MIN_SAMPLES {
             return Err(AvoidanceError::TooFew {
                 name: "samples",
@@ -84,6 +99,15 @@ impl<'a> Problem<'a> {
             arm.check_joints(q)
                 .map_err(|source| AvoidanceError::Kinematics { end, source })?;
             let (link, clearance) = pose_clearance(arm, obstacle, q).worst_sphere();
+            if !clearance.is_finite() {
+                return Err(AvoidanceError::NonFinite {
+                    name: match end {
+                        End::Start => "clearance at the start",
+                        End::Goal => "clearance at the goal",
+                    },
+                    value: clearance,
+                });
+            }
             if clearance < 0.0 {
                 return Err(AvoidanceError::Blocked {
                     end,
@@ -112,6 +136,16 @@ impl<'a> Problem<'a> {
         })
     }
 
+    /// The motion's duration (s).
+    pub(crate) fn duration(&self) -> f64 {
+        self.settings.duration
+    }
+
+    /// The straight path at `t`.
+    pub(crate) fn straight_at(&self, t: f64) -> [f64; 3] {
+        at(&self.straight, t)
+    }
+
     /// Whether some sample of the straight path cuts the grown sphere.
     pub(crate) fn any_sample_collides(&self) -> bool {
         self.samples.iter().any(|q| self.adjuster.collides(q))
@@ -129,20 +163,22 @@ impl<'a> Problem<'a> {
 
     /// The first time at which, within a stretch of colliding samples, θ1 passes from one
     /// side of the centre's azimuth to the other.
+    /// (A change from the centre's azimuth to the opposite one, where the plane misses the
+    /// sphere, ends a stretch.)
     fn crossing(&self) -> Option<f64> {
-        let mut side_in_run: Option<f64> = None;
+        let mut side_in_run: Option<(f64, f64)> = None;
         for (&t, q) in self.times.iter().zip(&self.samples) {
             if !self.adjuster.collides(q) {
                 side_in_run = None;
                 continue;
             }
-            let (_, offset) = facing_offset(&self.adjuster.grown, q[0]);
+            let (base, offset) = facing_offset(&self.adjuster.grown, q[0]);
             if offset == 0.0 {
                 continue;
             }
             match side_in_run {
-                Some(side) if side != offset.signum() => return Some(t),
-                _ => side_in_run = Some(offset.signum()),
+                Some((b, side)) if b == base && side != offset.signum() => return Some(t),
+                _ => side_in_run = Some((base, offset.signum())),
             }
         }
         None
@@ -153,6 +189,13 @@ impl<'a> Problem<'a> {
     pub(crate) fn attempt(&self, mode: Mode) -> Result<Found, Failure> {
         match mode {
             Mode::Around => {
+                let grown = &self.adjuster.grown;
+                if grown.radius >= grown.axis_distance() {
+                    return Err(Failure::MarginReachesAxis {
+                        distance: grown.axis_distance(),
+                        radius: grown.radius,
+                    });
+                }
                 if let Some(time) = self.crossing() {
                     return Err(Failure::CrossesAzimuth { time });
                 }
@@ -178,30 +221,21 @@ impl<'a> Problem<'a> {
         loop {
             let times: Vec<f64> = via.iter().map(|v| v.time).collect();
             let joints: Vec<[f64; 3]> = via.iter().map(|v| v.joints).collect();
-            let internal = |_| Failure::Collides {
-                clearance: f64::NAN,
-                time: f64::NAN,
-                refinements,
-            };
+            let not_finite = Failure::NotFinite { refinements };
             let trajectory =
-                ViaPointTrajectory::with_heuristic(&times, &joints).map_err(internal)?;
+                ViaPointTrajectory::with_heuristic(&times, &joints).map_err(|_| not_finite)?;
             let check = verify(
                 self.arm,
                 self.obstacle,
                 &trajectory,
                 self.settings.verify_samples,
             )
-            .map_err(|_| Failure::Collides {
-                clearance: f64::NAN,
-                time: f64::NAN,
-                refinements,
-            })?;
-            let inside_limits = check
-                .joint_range
-                .iter()
-                .zip(self.arm.limits())
-                .all(|(&(lo, hi), limits)| limits.contains(lo) && limits.contains(hi));
-            if check.is_clear() && inside_limits {
+            .map_err(|_| not_finite)?;
+            if check.certified().is_nan() {
+                return Err(Failure::NotFinite { refinements });
+            }
+            let outside = self.limit_violation(&check);
+            if check.is_clear() && outside.is_none() {
                 return Ok(Found {
                     via_points: via,
                     trajectory,
@@ -215,7 +249,7 @@ impl<'a> Problem<'a> {
                 || bad.is_empty()
                 || via.len() + bad.len() > MAX_VIA_POINTS
             {
-                if let Some(failure) = limit {
+                if let Some(failure) = limit.or(outside) {
                     return Err(failure);
                 }
                 return Err(Failure::Collides {
@@ -278,13 +312,30 @@ impl<'a> Problem<'a> {
         }
         let adjusted = match mode {
             Mode::Around => self.adjuster.around(q),
-            Mode::Over => self.adjuster.over(q).ok_or(Failure::Collides {
-                clearance: min(&sphere_clearances(self.arm, &self.adjuster.grown, &q)),
-                time: t,
-                refinements: 0,
-            })?,
+            Mode::Over => self
+                .adjuster
+                .over(q)
+                .map_err(|link| Failure::Inside { link, time: t })?,
         };
         Ok((adjusted, tag(mode, &straight, &adjusted)))
+    }
+
+    /// A sampled joint of the check outside its limits.
+    fn limit_violation(&self, check: &Verification) -> Option<Failure> {
+        for (joint, ((lo, hi), limits)) in
+            check.joint_range.iter().zip(self.arm.limits()).enumerate()
+        {
+            for extreme in [lo, hi] {
+                if !limits.contains(extreme.value) {
+                    return Some(Failure::JointLimit {
+                        joint,
+                        value: extreme.value,
+                        time: extreme.time,
+                    });
+                }
+            }
+        }
+        None
     }
 
     /// Probes every via interval of `trajectory` at [`PROBES_PER_INTERVAL`] + 1 instants:

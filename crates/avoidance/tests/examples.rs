@@ -64,7 +64,7 @@ fn check(plan: &Plan) {
     // The straight path collides: negative clearance, to the sphere and to the cube.
     assert!(plan.straight.min_sphere().1.value < 0.0);
     assert!(plan.straight.min_cube().1.value < 0.0);
-    let (straight_brute, _) = brute_along(&arm, &obstacle, &plan_straight(plan), BRUTE_SAMPLES);
+    let (straight_brute, _) = brute_along(&arm, &obstacle, &plan.straight_path, BRUTE_SAMPLES);
     assert!(straight_brute < 0.0);
     // The planned path does not, at 1,000 instants or more, and certified between them.
     assert!(plan.verification.samples >= 1000);
@@ -84,13 +84,6 @@ fn check(plan: &Plan) {
         }
     }
     assert_eq!(plan.trajectory.times().len(), plan.via_points.len());
-}
-
-fn plan_straight(plan: &Plan) -> knotpath_splines::ViaPointTrajectory {
-    let first = plan.via_points.first().expect("a first via point");
-    let last = plan.via_points.last().expect("a last via point");
-    knotpath_avoidance::straight_path(&first.straight, &last.straight, last.time)
-        .expect("a valid path")
 }
 
 #[test]

@@ -147,14 +147,16 @@ fn the_minimum_angles_touch_the_circle() {
             assert!((plane.link3(d1, a2, a3, case.q[1], theta3).distance - r).abs() < 1e-9);
             checked[1] += 1;
         }
-        // The upper edges: the segment touches the sphere there (distance in space R) and
-        // cuts it a little below.
+        // The "over" edges: the segment touches the sphere there (distance in space R) and
+        // cuts it a little short of the edge (counter-clockwise edges for a disc in front of
+        // the axis, clockwise behind).
+        let sense = if plane.reach >= 0.0 { 1.0 } else { -1.0 };
         if let Some(theta2) = plane.theta2_over(d1, a2) {
             let q = [case.q[0], theta2, case.q[2]];
             let j = case.arm.joint_positions(&q);
             let c = segment_point_distance(&j.shoulder, &j.elbow, &case.sphere.centre);
             assert!((c - case.sphere.radius).abs() < 1e-9, "{c}");
-            let below = [case.q[0], theta2 - 1e-6, case.q[2]];
+            let below = [case.q[0], theta2 - sense * 1e-6, case.q[2]];
             let j = case.arm.joint_positions(&below);
             assert!(
                 segment_point_distance(&j.shoulder, &j.elbow, &case.sphere.centre)
@@ -171,7 +173,7 @@ fn the_minimum_angles_touch_the_circle() {
                 assert!((c - case.sphere.radius).abs() < 1e-9, "{c}");
                 let j = case
                     .arm
-                    .joint_positions(&[case.q[0], case.q[1], theta3 - 1e-6]);
+                    .joint_positions(&[case.q[0], case.q[1], theta3 - sense * 1e-6]);
                 assert!(
                     segment_point_distance(&j.elbow, &j.tip, &case.sphere.centre)
                         < case.sphere.radius

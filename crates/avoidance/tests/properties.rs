@@ -30,12 +30,14 @@ proptest! {
         goal in prop::array::uniform3(-3.0..3.0_f64),
         offset in prop::array::uniform3(-1.5..1.5_f64),
         edge in 0.3..1.6_f64,
+        margin in 0.0..0.3_f64,
     ) {
         let arm = Sir1::paper();
         let middle = [0, 1, 2].map(|j| 0.5 * (start[j] + goal[j]));
         let centre = arm.joint_positions(&middle).elbow + Vector3::from(offset);
         let obstacle = Obstacle::new(Cube::new(centre, edge).unwrap());
-        match plan(&arm, &obstacle, start, goal, &Settings::default()) {
+        let settings = Settings { margin: Some(margin), ..Settings::default() };
+        match plan(&arm, &obstacle, start, goal, &settings) {
             Ok(found) => {
                 prop_assert!(found.verification.is_clear());
                 prop_assert!(found.verification.samples >= 1000);
