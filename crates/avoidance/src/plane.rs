@@ -25,8 +25,6 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use nalgebra::Point3;
-
 use crate::error::AvoidanceError;
 use crate::obstacle::Sphere;
 
@@ -249,11 +247,4 @@ fn over_edge(distance: f64, towards: f64, length: f64, r: f64, sense: f64) -> Op
             .acos()
     };
     Some(towards + sense * half_width)
-}
-
-/// The position in space of the plane point (ρ, z) at θ1.
-#[must_use]
-pub fn plane_point(theta1: f64, reach: f64, height: f64) -> Point3<f64> {
-    let (sin, cos) = theta1.sin_cos();
-    Point3::new(reach * cos, reach * sin, height)
 }

@@ -5,9 +5,7 @@ use knotpath_kinematics::{Arm, Sir1};
 use knotpath_splines::ViaPointTrajectory;
 
 use crate::adjust::{Adjuster, Lift, facing_offset, min};
-use crate::clearance::{
-    MIN_VERIFY_SAMPLES, Verification, pose_clearance, sphere_clearances, verify,
-};
+use crate::clearance::{Verification, pose_clearance, sphere_clearances, verify};
 use crate::error::{AvoidanceError, End, Failure, non_negative, positive};
 use crate::obstacle::Obstacle;
 use crate::plane::theta1_half_range;
@@ -80,13 +78,6 @@ impl<'a> Problem<'a> {
                 name: "samples",
                 needed: MIN_SAMPLES,
                 given: settings.samples,
-            });
-        }
-        if settings.verify_samples < MIN_VERIFY_SAMPLES {
-            return Err(AvoidanceError::TooFew {
-                name: "verification samples",
-                needed: MIN_VERIFY_SAMPLES,
-                given: settings.verify_samples,
             });
         }
         let sphere = obstacle.sphere();

@@ -5,6 +5,7 @@
 mod common;
 
 use common::{brute_along, example_joints, fmt, front};
+use knotpath_avoidance::plane::ArmPlane;
 use knotpath_avoidance::{
     Adjustment, AvoidanceError, Failure, Mode, ModeChoice, Plan, Settings, paper, plan, plan_points,
 };
@@ -111,9 +112,29 @@ fn example_1_elbow_down_goes_over() {
     let (q0, qf) = example_joints(paper::EXAMPLE_1, [front(Elbow::Down); 2]);
     let found = plan(&arm, &obstacle, q0, qf, &Settings::default()).unwrap();
     assert_eq!(found.mode, Some(Mode::Over));
-    // The paper's per-sample lift jumps (θ2 from −38.9° to +10° between two samples, the
-    // elbow through the sphere): the held lift raises the arm before θ1 enters the range.
+    // The paper's per-sample lift jumps: the held lift raises the arm before θ1 enters the
+    // range.
     assert!(found.held);
+    // The jump, from the plane geometry: at sample 13 (t = 0.406 s) only the forearm cuts
+    // the grown sphere; at sample 14 (t = 0.4375 s) link 2 does too, from below, and its
+    // "over" edge is 48.9° above the straight θ2 (−38.9° to +10.0°), a turn that carries the
+    // elbow through the sphere between the two samples.
+    let grown = obstacle.sphere().grown(found.margin);
+    let (d1, a2) = (arm.d1(), arm.a2());
+    let straight_at = |k: usize| {
+        let mut q = [0.0; 3];
+        found.straight_path.positions_into(k as f64 / 32.0, &mut q);
+        q
+    };
+    let (q13, q14) = (straight_at(13), straight_at(14));
+    let plane13 = ArmPlane::new(&grown, q13[0]);
+    assert!(!plane13.link2(d1, a2, q13[1]).hits);
+    assert!(plane13.link3(d1, a2, arm.a3(), q13[1], q13[2]).hits);
+    let plane = ArmPlane::new(&grown, q14[0]);
+    assert!(plane.link2(d1, a2, q14[1]).hits);
+    let edge = plane.theta2_over(d1, a2).unwrap();
+    assert_eq!(fmt(q14[1].to_degrees()), "-38.9424412690");
+    assert_eq!(fmt(edge.to_degrees()), "9.97836208843");
     check(&found);
     insta::assert_snapshot!(report(&found));
 }
