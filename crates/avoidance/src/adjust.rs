@@ -155,7 +155,7 @@ impl Lift {
         let last = times.len() - 1;
         let mut windows = Vec::new();
         for (n, &(first, end)) in stretches.iter().enumerate() {
-            let sense = over_sense(&ArmPlane::new(&adjuster.grown, samples[first][0]));
+            let sense = ArmPlane::new(&adjuster.grown, samples[first][0]).over_sense();
             let Some((theta2, theta3)) = held_pose(adjuster, &samples[first..=end], sense) else {
                 continue;
             };
@@ -214,12 +214,6 @@ impl Lift {
 /// Of two angles, the one farther in the sense `sense` (+1 the larger, −1 the smaller).
 fn beyond(a: f64, b: f64, sense: f64) -> f64 {
     if (a - b) * sense >= 0.0 { a } else { b }
-}
-
-/// +1 if turning a link over the disc is counter-clockwise in the plane (the disc in front
-/// of the base axis, as in the paper), −1 if clockwise (behind it).
-pub(crate) fn over_sense(plane: &ArmPlane) -> f64 {
-    if plane.reach >= 0.0 { 1.0 } else { -1.0 }
 }
 
 /// 3u² − 2u³ on [0, 1].

@@ -178,7 +178,7 @@ impl ArmPlane {
     pub fn theta2_over(&self, d1: f64, a2: f64) -> Option<f64> {
         let r = self.radius?;
         let (distance, delta) = self.shoulder_view(d1);
-        over_edge(distance, -delta, a2, r, self.sense())
+        over_edge(distance, -delta, a2, r, self.over_sense())
     }
 
     /// The same for link 3 from the elbow of `theta2` (the same sense): returned as θ3
@@ -187,11 +187,13 @@ impl ArmPlane {
     pub fn theta3_over(&self, d1: f64, a2: f64, a3: f64, theta2: f64) -> Option<f64> {
         let r = self.radius?;
         let (distance, beta) = self.elbow_view(d1, a2, theta2);
-        over_edge(distance, beta, a3, r, self.sense()).map(|direction| direction - theta2)
+        over_edge(distance, beta, a3, r, self.over_sense()).map(|direction| direction - theta2)
     }
 
-    /// +1 when the disc is in front of the base axis (d ≥ 0), −1 behind.
-    fn sense(&self) -> f64 {
+    /// The sense of "over": +1 (counter-clockwise in (ρ, z)) when the disc is in front of the
+    /// base axis (d ≥ 0), −1 (clockwise) when it is behind.
+    #[must_use]
+    pub fn over_sense(&self) -> f64 {
         if self.reach >= 0.0 { 1.0 } else { -1.0 }
     }
 

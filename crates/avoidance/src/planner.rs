@@ -349,6 +349,8 @@ fn clear_solutions(
         .map(|s| (s.joints, s.configuration))
         .collect();
     if reachable.is_empty() {
+        // No solution within the limits, so the default configuration's call fails and says
+        // why (unreachable, singular, out of limits); the fallback is never taken.
         let source = arm
             .inverse(p, Sir1Configuration::default())
             .err()
@@ -359,16 +361,21 @@ fn clear_solutions(
         return Err(AvoidanceError::Kinematics { end, source });
     }
     let mut deepest = (1, f64::INFINITY);
-    let clear: Vec<_> = reachable
-        .into_iter()
-        .filter(|(q, _)| {
-            let (link, value) = pose_clearance(arm, obstacle, q).worst_sphere();
-            if value < 0.0 && value < deepest.1 {
-                deepest = (link, value);
-            }
-            value >= 0.0
-        })
-        .collect();
+    let mut clear = Vec::with_capacity(reachable.len());
+    for (q, configuration) in reachable {
+        let (link, value) = pose_clearance(arm, obstacle, &q).worst_sphere();
+        if value.is_nan() {
+            return Err(AvoidanceError::NonFinite {
+                name: "clearance of an end's pose",
+                value,
+            });
+        }
+        if value >= 0.0 {
+            clear.push((q, configuration));
+        } else if value < deepest.1 {
+            deepest = (link, value);
+        }
+    }
     if clear.is_empty() {
         return Err(AvoidanceError::Blocked {
             end,
