@@ -1,10 +1,15 @@
 //! Project automation for knotpath, run as `cargo xtask <command>`.
 //!
 //! - `cargo xtask ci`: the steps of `.ci/run` (format check, clippy with warnings denied, the
-//!   test suite), each timed, stopping at the first failure.
+//!   test suite, the figures), each timed, stopping at the first failure.
+//! - `cargo xtask figures`: the documents' figures, redrawn from the library as SVG files in
+//!   `target/figures/` with an index (`index.md`, `index.html`); see [`figures`].
 //!
 //! The steps are listed once, in [`CI_STEPS`]; a unit test checks that `.ci/run` runs the same
 //! commands, so the two cannot drift apart.
+
+/// `cargo xtask figures`.
+mod figures;
 
 use std::process::{Command, ExitCode};
 use std::time::Instant;
@@ -21,20 +26,49 @@ const CI_STEPS: &[&[&str]] = &[
         "warnings",
     ],
     &["test", "--workspace"],
+    &["xtask", "figures"],
 ];
 
+/// Runs the command named by the first argument.
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("ci") => ci(),
+        Some("figures") => draw_figures(),
         Some("help") | Some("--help") | None => {
             println!(
-                "usage: cargo xtask <command>\n\ncommands:\n  ci    run the CI steps of .ci/run"
+                "usage: cargo xtask <command>\n\ncommands:\n  ci       run the CI steps of .ci/run\n  \
+                 figures  draw the documents' figures into target/figures/"
             );
             ExitCode::SUCCESS
         }
         Some(other) => {
             eprintln!("xtask: unknown command `{other}` (try `cargo xtask help`)");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Draws every figure and its index, and says where they are and how long it took.
+fn draw_figures() -> ExitCode {
+    let started = Instant::now();
+    match figures::run() {
+        Ok(written) => {
+            println!(
+                "xtask figures: {} figures in {}",
+                written.files.len(),
+                written.dir.display()
+            );
+            println!("xtask figures: index {}", written.markdown.display());
+            println!("xtask figures: index {}", written.html.display());
+            println!(
+                "xtask figures: done in {:.2} s",
+                started.elapsed().as_secs_f64()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("xtask figures: {e}");
             ExitCode::FAILURE
         }
     }

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 use knotpath_kinematics::Arm;
 
 use crate::error::{CartesianError, increasing, interval};
-use crate::knots::{DeviationReport, Knot, Problem};
+use crate::knots::{DeviationReport, Knot, Problem, knot_joint, knot_times};
 use crate::options::{KnotCheck, Settings, Tolerances};
 use crate::path::CartesianPath;
 use crate::polygon::{LineSegment, approximate_segment, min_polygon_sides};
@@ -25,17 +25,14 @@ impl<J: AsRef<[f64]>> Approximation<J> {
     /// The knot times, s.
     #[must_use]
     pub fn times(&self) -> Vec<f64> {
-        self.knots.iter().map(|k| k.time).collect()
+        knot_times(&self.knots)
     }
 
     /// One joint's angle at every knot, rad (the values a joint spline interpolates).
     /// Empty for a joint the arm does not have.
     #[must_use]
     pub fn joint(&self, joint: usize) -> Vec<f64> {
-        self.knots
-            .iter()
-            .filter_map(|k| k.joints.as_ref().get(joint).copied())
-            .collect()
+        knot_joint(&self.knots, joint)
     }
 }
 

@@ -23,6 +23,22 @@ pub struct Knot<J> {
     pub joints: J,
 }
 
+/// The times of a knot table, s.
+#[must_use]
+pub fn knot_times<J>(knots: &[Knot<J>]) -> Vec<f64> {
+    knots.iter().map(|k| k.time).collect()
+}
+
+/// One joint's angle at every knot of a table, rad (the values a joint spline interpolates).
+/// Empty for a joint the arm does not have.
+#[must_use]
+pub fn knot_joint<J: AsRef<[f64]>>(knots: &[Knot<J>], joint: usize) -> Vec<f64> {
+    knots
+        .iter()
+        .filter_map(|k| k.joints.as_ref().get(joint).copied())
+        .collect()
+}
+
 /// The largest deviation measured over a set of knot intervals, and where.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DeviationReport {
@@ -41,7 +57,7 @@ pub struct DeviationReport {
 impl DeviationReport {
     /// Takes a sample; a NaN deviation (the path not finite there) sticks as the maximum, at
     /// its time, so that it is reported rather than dropped.
-    fn record(&mut self, t: f64, d: Deviation) {
+    pub(crate) fn record(&mut self, t: f64, d: Deviation) {
         if bigger(d.position, self.position) {
             self.position = d.position;
             self.position_time = t;

@@ -61,7 +61,7 @@ pub use approximation::{Approximation, ApproximationReport, approximate, knots_o
 pub use corners::CornerPath;
 pub use error::CartesianError;
 pub use graph::{GraphCurve, GraphFunction, affine, zero};
-pub use knots::{DeviationReport, Knot};
+pub use knots::{DeviationReport, Knot, knot_joint, knot_times};
 pub use line::LinePath;
 pub use options::{KnotCheck, KnotSearch, MAX_DENSE_SAMPLES, MAX_KNOTS, Settings, Tolerances};
 pub use parametric::ParametricPath;
@@ -75,4 +75,6 @@ pub use thesis::{
     THESIS_START_ANGLES, THESIS_START_POSITION, THESIS_START_TIME, THESIS_TOLERANCES,
     ThesisCycloid, thesis_arm,
 };
-pub use uniform::{dense_deviation, uniform_intervals_for, uniform_knots};
+pub use uniform::{
+    dense_deviation, knot_at, trajectory_deviation, uniform_intervals_for, uniform_knots,
+};

@@ -1,9 +1,10 @@
-//! Knots at uniform times, and the dense deviation of any knot table: the baseline the
-//! adaptive approximation is measured against.
+//! Knots at uniform times, and the dense deviation of any knot table or joint trajectory: the
+//! baseline the adaptive approximation is measured against, and the measures a later stage
+//! (a joint spline through the knots) is checked with.
 
 use knotpath_kinematics::Arm;
 
-use crate::error::{CartesianError, interval};
+use crate::error::{CartesianError, increasing, interval};
 use crate::knots::{DeviationReport, Knot, Problem};
 use crate::options::{MAX_DENSE_SAMPLES, MAX_KNOTS};
 use crate::path::CartesianPath;
@@ -65,6 +66,123 @@ where
     Ok(knots)
 }
 
+/// The knot of `path` at `time` in `configuration`: the path's pose, its inverse kinematics
+/// and, if `near` is given, each angle moved by whole turns next to `near` (inside the joint
+/// limits).
+///
+/// # Errors
+/// A non-finite time or one outside the path's interval, a planar arm's target off its plane,
+/// or a pose the arm cannot reach (naming the time).
+pub fn knot_at<A, P>(
+    arm: &A,
+    configuration: A::Configuration,
+    path: &P,
+    time: f64,
+    near: Option<&A::Joints>,
+) -> Result<Knot<A::Joints>, CartesianError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+    P: CartesianPath + ?Sized,
+{
+    if !time.is_finite() {
+        return Err(CartesianError::NonFinite {
+            name: "knot time",
+            value: time,
+        });
+    }
+    within_path("knot time", path, time)?;
+    problem(arm, configuration, path).knot(time, near)
+}
+
+/// The largest deviation from `path` of any joint trajectory, given by `joints_at(t, q)`
+/// (which writes the joint vector at t into q), measured at equal times: at every time of
+/// `times` and at `samples` interior instants k/(samples + 1) of each interval between them.
+/// The forward kinematics of the trajectory is compared with the path's pose as the arm's
+/// target sees it (position and, for oriented arms, the rotation angle).
+///
+/// # Errors
+/// Fewer than two times, times not strictly increasing, not finite or outside the path's
+/// interval, zero samples or more than [`MAX_DENSE_SAMPLES`].
+pub fn trajectory_deviation<A, P, F>(
+    arm: &A,
+    path: &P,
+    times: &[f64],
+    samples: usize,
+    mut joints_at: F,
+) -> Result<DeviationReport, CartesianError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+    P: CartesianPath + ?Sized,
+    F: FnMut(f64, &mut A::Joints),
+{
+    check_samples(samples)?;
+    if times.len() < 2 {
+        return Err(CartesianError::TooFew {
+            name: "trajectory times",
+            needed: 2,
+            given: times.len(),
+        });
+    }
+    increasing("trajectory times", times)?;
+    within_path("trajectory times", path, times[0])?;
+    within_path("trajectory times", path, times[times.len() - 1])?;
+    let mut report = DeviationReport::default();
+    let mut q = A::Joints::default();
+    let mut take = |t: f64, q: &mut A::Joints| {
+        joints_at(t, q);
+        let d = arm.forward(q).deviation(&path.pose(t));
+        report.record(t, d);
+    };
+    take(times[0], &mut q);
+    for w in times.windows(2) {
+        for k in 1..=samples {
+            take(
+                w[0] + (w[1] - w[0]) * k as f64 / (samples + 1) as f64,
+                &mut q,
+            );
+        }
+        take(w[1], &mut q);
+    }
+    Ok(report)
+}
+
+/// An error unless `time` lies in the path's interval (where it does not hold its end state).
+fn within_path<P: CartesianPath + ?Sized>(
+    name: &'static str,
+    path: &P,
+    time: f64,
+) -> Result<(), CartesianError> {
+    if (path.start_time()..=path.end_time()).contains(&time) {
+        Ok(())
+    } else {
+        Err(CartesianError::OutOfRange {
+            name,
+            requirement: "within the path's interval",
+            value: time,
+        })
+    }
+}
+
+fn check_samples(samples: usize) -> Result<(), CartesianError> {
+    if samples == 0 {
+        return Err(CartesianError::TooFew {
+            name: "dense samples",
+            needed: 1,
+            given: 0,
+        });
+    }
+    if samples > MAX_DENSE_SAMPLES {
+        return Err(CartesianError::OutOfRange {
+            name: "dense samples",
+            requirement: "at most MAX_DENSE_SAMPLES (1e6)",
+            value: samples as f64,
+        });
+    }
+    Ok(())
+}
+
 /// The largest deviation of the joint-space lines between `knots` from `path`, sampled at
 /// `samples` interior instants k/(samples + 1) of every interval.
 ///
@@ -81,20 +199,7 @@ where
     A::Target: TaskTarget,
     P: CartesianPath + ?Sized,
 {
-    if samples == 0 {
-        return Err(CartesianError::TooFew {
-            name: "dense samples",
-            needed: 1,
-            given: 0,
-        });
-    }
-    if samples > MAX_DENSE_SAMPLES {
-        return Err(CartesianError::OutOfRange {
-            name: "dense samples",
-            requirement: "at most MAX_DENSE_SAMPLES (1e6)",
-            value: samples as f64,
-        });
-    }
+    check_samples(samples)?;
     Ok(problem(arm, A::Configuration::default(), path)
         .measure(knots, samples)
         .dense)

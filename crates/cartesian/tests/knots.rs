@@ -225,10 +225,6 @@ fn thesis_cycloid_knots_against_uniform_sampling() {
     );
 }
 
-fn planar(p: &nalgebra::Point2<f64>) -> (Vector3<f64>, Option<UnitQuaternion<f64>>) {
-    (Vector3::new(p.x, p.y, 0.0), None)
-}
-
 /// Example 363 with the X law its stated conditions give (docs/errata.md).
 fn example_363() -> impl CartesianPath {
     let x = Polynomial::cubic(0.0, 10.0, 0.41122, -2.8188e-2, 0.0, 0.0).expect("valid");
@@ -242,45 +238,6 @@ const EXAMPLE_363_TOLERANCES: Tolerances = Tolerances {
     position: 5e-4,
     orientation: 1.0,
 };
-
-#[test]
-fn example_363_knot_table() {
-    let arm = Planar2R::new(0.25, 0.25).expect("valid");
-    let path = example_363();
-    let plan = approximate(
-        &arm,
-        Elbow::Down,
-        &path,
-        &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
-    )
-    .expect("reachable");
-    assert_knots_on_path(&arm, &path, &plan, planar);
-    let r = &plan.report;
-    // A line: one segment, one line segment, and the knots come from the arm's nonlinearity.
-    assert_eq!(r.segments.len(), 1);
-    assert_eq!(r.lines.len(), 1);
-    assert!(!r.orientation_controlled);
-    assert_eq!(r.dense.orientation, 0.0);
-    assert!(r.dense.position <= EXAMPLE_363_TOLERANCES.position);
-    // mpmath: the joints at the ends (θ2 > 0, the slides' branch).
-    let (first, last) = (
-        plan.knots[0].joints,
-        plan.knots[plan.knots.len() - 1].joints,
-    );
-    close(first[0], 0.35492913749241352254, 1e-12);
-    close(first[1], 0.43032462254346659971, 1e-12);
-    close(last[0], 0.93432768522021070603, 1e-12);
-    close(last[1], 1.4218731050216449235, 1e-12);
-    insta::assert_snapshot!(
-        "example_363_knot_table",
-        format!(
-            "positions in m, joints in rad\n{}\n{}",
-            knot_table(&plan, 1.0),
-            report_text(&plan)
-        )
-    );
-}
 
 #[test]
 fn example_363_first_midpoint_deviation() {

@@ -1,5 +1,6 @@
-//! The paths: the slides' Examples 362, 363, 364 and 366, curvature (eq 16) on a circle and on
-//! the thesis cycloid, derivatives by finite differences, bad input.
+//! The paths: corners, lines, graphs, rotations, curvature (eq 16) on a circle and on the
+//! thesis cycloid, derivatives by finite differences, bad input. (The slides' Examples 362,
+//! 363, 364 and 366 are in the facade's worked-example suite, crates/knotpath/tests/slides.rs.)
 //!
 //! Reference values marked "mpmath" were computed independently at 40 digits (a separate
 //! Python script from the stated conditions, not from this crate).
@@ -16,16 +17,6 @@ use knotpath_kinematics::CartesianVector;
 use knotpath_profiles::Polynomial;
 use knotpath_testkit::close;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-
-fn example_362() -> CornerPath {
-    let points = [
-        Point3::new(1.0, 0.0, 0.0),
-        Point3::new(1.0, 1.0, 0.0),
-        Point3::new(0.0, 1.0, 0.0),
-    ];
-    CornerPath::new(&points, &[0.0, 1.0, 2.0], 0.1, UnitQuaternion::identity())
-        .expect("Example 362 is valid")
-}
 
 /// Central differences of position and velocity, to check a path's derivatives.
 fn assert_derivatives<P: CartesianPath>(path: &P, t: f64, tol: f64) {
@@ -44,69 +35,6 @@ fn assert_derivatives<P: CartesianPath>(path: &P, t: f64, tol: f64) {
         "acceleration at {t}: {acc} vs {}",
         s.acceleration
     );
-}
-
-#[test]
-fn example_362_corner_transition() {
-    let path = example_362();
-    // mpmath: r and r′ from the slides' three pieces.
-    let expected = [
-        (0.5, [1.0, 0.5], [0.0, 1.0]),
-        (0.95, [0.99375, 0.94375], [-0.25, 0.75]),
-        (1.0, [0.975, 0.975], [-0.5, 0.5]),
-        (1.05, [0.94375, 0.99375], [-0.75, 0.25]),
-        (1.5, [0.5, 1.0], [-1.0, 0.0]),
-    ];
-    for (t, r, v) in expected {
-        let s = path.state(t);
-        close(s.position.x, r[0], 1e-15);
-        close(s.position.y, r[1], 1e-15);
-        close(s.velocity.x, v[0], 1e-14);
-        close(s.velocity.y, v[1], 1e-14);
-    }
-    // The parabola's constant acceleration (va − vb)/(2t′) = (−5, −5).
-    let a = path.state(1.02).acceleration;
-    close(a.x, -5.0, 1e-12);
-    close(a.y, -5.0, 1e-12);
-    // The slides' piecewise law of the transition, 0.9 ≤ t ≤ 1.1:
-    // r = (1 − (t − 0.9)²/0.4) i + (1 − (t − 1.1)²/0.4) j.
-    for k in 0..=20 {
-        let t = 0.9 + 0.01 * f64::from(k);
-        let p = path.position(t);
-        close(p.x, 1.0 - (t - 0.9).powi(2) / 0.4, 1e-15);
-        close(p.y, 1.0 - (t - 1.1).powi(2) / 0.4, 1e-15);
-    }
-    // The slides' r(t1 + t′) = r1 + δ2 t′/t2 is printed with t2 for t2 − t1: the path is at
-    // (0.9, 1), not (0.95, 1), at t = 1.1 (docs/errata.md).
-    let p = path.position(1.1);
-    close(p.x, 0.9, 1e-15);
-    close(p.y, 1.0, 1e-15);
-    // Position and velocity are continuous where the transition meets the lines.
-    for t in [0.9, 1.1] {
-        let (a, b) = (path.state(t - 1e-12), path.state(t + 1e-12));
-        assert!((a.position - b.position).norm() < 1e-11);
-        assert!((a.velocity - b.velocity).norm() < 1e-11);
-    }
-    // mpmath: curvature 32/√10 at t = 0.95 and 1.05, 10√2 at the corner's middle.
-    close(
-        path.curvature(0.95).expect("moving"),
-        10.119288512538813862,
-        1e-14,
-    );
-    close(
-        path.curvature(1.05).expect("moving"),
-        32.0 / 10f64.sqrt(),
-        1e-14,
-    );
-    close(
-        path.curvature(1.0).expect("moving"),
-        10.0 * 2f64.sqrt(),
-        1e-14,
-    );
-    assert_eq!(path.curvature(0.5).expect("moving"), 0.0);
-    for t in [0.3, 0.95, 1.0, 1.07, 1.6] {
-        assert_derivatives(&path, t, 1e-7);
-    }
 }
 
 #[test]
@@ -197,53 +125,6 @@ fn corner_path_rejects_bad_input() {
     let bad = [Point3::origin(), Point3::new(f64::NAN, 0.0, 0.0)];
     let err = CornerPath::new(&bad, &[0.0, 1.0], 0.1, q).expect_err("NaN");
     assert!(matches!(err, CartesianError::NonFinite { .. }));
-}
-
-/// Example 363's path with the X law the stated conditions give (docs/errata.md).
-fn example_363() -> impl CartesianPath {
-    let x = Polynomial::cubic(0.0, 10.0, 0.41122, -2.8188e-2, 0.0, 0.0).expect("valid");
-    GraphCurve::planar(x, affine(-0.25988, 0.3705), UnitQuaternion::identity()).expect("valid")
-}
-
-#[test]
-fn example_363_line_path() {
-    let path = example_363();
-    // mpmath: the path at t = 0, 2.5, 5, 7.5, 10.
-    let expected = [
-        (0.0, 0.41122, 0.2636321464),
-        (2.5, 0.3425625, 0.2814748575),
-        (5.0, 0.191516, 0.32072882192),
-        (7.5, 0.0404695, 0.35998278634),
-        (10.0, -0.028188, 0.37782549744),
-    ];
-    for (t, x, y) in expected {
-        let p = path.position(t);
-        close(p.x, x, 1e-15);
-        close(p.y, y, 1e-15);
-        assert_eq!(p.z, 0.0);
-    }
-    // A line: curvature 0 everywhere, also at the rests at both ends.
-    for t in [0.0, 3.0, 10.0] {
-        assert_eq!(path.curvature(t).expect("geometric"), 0.0);
-    }
-    // The tangent at the rest points is the direction of departure, along the line towards P2.
-    let u = path.tangent(0.0).expect("from the acceleration");
-    let along = Vector3::new(-1.0, 0.25988, 0.0).normalize();
-    assert!((u.into_inner() - along).norm() < 1e-15);
-    for t in [1.0, 5.0, 9.0] {
-        assert_derivatives(&path, t, 1e-8);
-    }
-}
-
-#[test]
-fn example_366_line_at_constant_height() {
-    let x = Polynomial::cubic(0.0, 1.0, 1.0, -1.0, 0.0, 0.0).expect("valid");
-    let path = GraphCurve::planar(x, affine(0.0, 1.5), UnitQuaternion::identity()).expect("valid");
-    for t in [0.0, 0.25, 0.5, 0.75, 1.0] {
-        let p = path.position(t);
-        close(p.x, 1.0 - 6.0 * t * t + 4.0 * t * t * t, 1e-15);
-        assert_eq!(p.y, 1.5);
-    }
 }
 
 #[test]
@@ -406,49 +287,6 @@ fn line_path_between_two_poses() {
     assert!(matches!(
         LinePath::new(start, end, stuck),
         Err(CartesianError::StationaryLaw { value }) if value == 2.0
-    ));
-}
-
-#[test]
-fn example_364_rotation_about_z() {
-    // ᴳR1 = I, ᴳR2 = diag(−1, −1, 1) after 10 s; α = 3π/100 t² − π/500 t³.
-    let alpha = Polynomial::cubic(0.0, 10.0, 0.0, PI, 0.0, 0.0).expect("valid");
-    let about = RotationalPath::about_axis(
-        Point3::new(0.1, 0.2, 0.3),
-        UnitQuaternion::identity(),
-        Vector3::z_axis(),
-        PI,
-        alpha,
-    )
-    .expect("valid");
-    let r2 = UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(
-        nalgebra::Matrix3::new(-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0),
-    ));
-    let through = RotationalPath::through(
-        Point3::new(0.1, 0.2, 0.3),
-        &[UnitQuaternion::identity(), r2],
-        vec![alpha],
-    )
-    .expect("valid");
-    for k in 0..=20 {
-        let t = 0.5 * f64::from(k);
-        let a = 3.0 * PI / 100.0 * t * t - PI / 500.0 * t * t * t;
-        let (s, c) = a.sin_cos();
-        let expected = nalgebra::Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
-        let m = about.orientation(t).to_rotation_matrix().into_inner();
-        assert!((m - expected).abs().max() < 1e-15, "t = {t}");
-        // Through the control orientation: the same rotation, up to the sign of the axis
-        // that a half turn leaves open.
-        let n = through.orientation(t).to_rotation_matrix().into_inner();
-        let mirrored = nalgebra::Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0);
-        assert!((n - expected).abs().max() < 1e-15 || (n - mirrored).abs().max() < 1e-15);
-    }
-    assert!(about.orientation(10.0).angle_to(&r2) < 1e-15);
-    assert_eq!(about.position(4.0), Point3::new(0.1, 0.2, 0.3));
-    assert_eq!(about.curvature(4.0).expect("fixed point"), 0.0);
-    assert!(matches!(
-        about.tangent(4.0),
-        Err(CartesianError::Stationary { .. })
     ));
 }
 

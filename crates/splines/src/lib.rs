@@ -20,7 +20,9 @@
 //!
 //! Every spline implements [`Profile`](knotpath_profiles::Profile) (binary search per
 //! sample) and offers a [`Cursor`] for monotone sampling without search. Nothing allocates
-//! per sample. Bad input is a [`SplineError`] naming the index and value, never a panic.
+//! per sample. [`PiecewisePolynomial::peak`] gives the exact peak of any derivative (from
+//! the roots of the next one) and [`PiecewisePolynomial::continuity`] the largest jump of each
+//! derivative at the breakpoints. Bad input is a [`SplineError`] naming the index and value, never a panic.
 //!
 //! [`EndState`] holds true derivatives: the thesis's c at a knot is half the acceleration.
 //!
@@ -46,6 +48,7 @@
 mod cubic;
 mod end_state;
 mod error;
+mod extrema;
 mod piecewise;
 mod quartic;
 mod quintic;
@@ -55,6 +58,7 @@ mod tracking_error;
 pub use cubic::{CUBIC_MIN_KNOTS, CubicSpline, ViaPointTrajectory, heuristic_velocities};
 pub use end_state::EndState;
 pub use error::SplineError;
+pub use extrema::{Continuity, MAX_COEFFICIENTS, Peak};
 pub use piecewise::{Cursor, PiecewisePolynomial};
 pub use quartic::{PseudoKnot, QUARTIC_MIN_KNOTS, QuarticMethod, QuarticSegment, QuarticSpline};
 pub use quintic::{QUINTIC_MIN_KNOTS, QuinticSpline};

@@ -73,3 +73,26 @@ impl Lcg {
         std::array::from_fn(|i| self.uniform(ranges[i].0, ranges[i].1))
     }
 }
+
+/// The tip of a planar 2R arm (links `l1`, `l2`) and its first two time derivatives while its
+/// joints move with angles `q`, rates `dq` and accelerations `ddq`: [position, velocity,
+/// acceleration], each (x, y). The forward kinematics differentiated by hand, for tests that
+/// need a path whose joint motion is known (not the kinematics crate's code).
+#[must_use]
+pub fn planar_2r_tip(l1: f64, l2: f64, q: [f64; 2], dq: [f64; 2], ddq: [f64; 2]) -> [[f64; 2]; 3] {
+    let (s1, c1) = q[0].sin_cos();
+    let (s12, c12) = (q[0] + q[1]).sin_cos();
+    let (d1, d12) = (dq[0], dq[0] + dq[1]);
+    let (a1, a12) = (ddq[0], ddq[0] + ddq[1]);
+    [
+        [l1 * c1 + l2 * c12, l1 * s1 + l2 * s12],
+        [
+            -l1 * s1 * d1 - l2 * s12 * d12,
+            l1 * c1 * d1 + l2 * c12 * d12,
+        ],
+        [
+            -l1 * (c1 * d1 * d1 + s1 * a1) - l2 * (c12 * d12 * d12 + s12 * a12),
+            -l1 * (s1 * d1 * d1 - c1 * a1) - l2 * (s12 * d12 * d12 - c12 * a12),
+        ],
+    ]
+}

@@ -51,10 +51,3 @@ pub use report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Trackin
 pub use step::{Limit, choose_step};
 pub use table_iv::{PUMA560_GEAR_RATIOS, thesis_motors};
 pub use tracker::{MAX_STEP_TIMES, MotorStart, TrackingSettings, track};
-
-/// The README's Rust blocks, compiled and run as doc tests: they use this crate and, as
-/// dev-dependencies, the profiles, kinematics, splines, Cartesian and avoidance crates and
-/// nalgebra; the facade will take them over.
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeDoctests;

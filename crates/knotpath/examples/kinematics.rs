@@ -1,14 +1,16 @@
-//! Prints the kinematics of the seeds' worked examples: the slides' 2R arm along the lines of
-//! Examples 363 and 366, the SIR-1 paper's end points, and the thesis's PUMA 560 (direct
-//! kinematics with k1, k2, k3, then all eight inverse solutions with their joint limits).
+//! The kinematics stage: the seeds' worked examples through the arms' forward and inverse
+//! kinematics. The slides' 2R arm along the lines of Examples 363 and 366, the SIR-1 paper's
+//! end points, and the thesis's PUMA 560 (direct kinematics with k1, k2, k3, then all eight
+//! inverse solutions with their joint limits).
 //!
-//! `cargo run -p knotpath-kinematics --example seeds`
+//! `cargo run -p knotpath --example kinematics`
 
-use knotpath_kinematics::{
-    Arm, Elbow, Facing, KinematicsError, Planar2R, Puma560, Puma560Dh, Sir1, Sir1Configuration,
-    mapping,
+use knotpath::avoidance::paper;
+use knotpath::kinematics::{
+    Arm, Elbow, Facing, Planar2R, Puma560, Puma560Dh, Sir1Configuration, mapping,
 };
-use nalgebra::{Point2, Point3};
+use knotpath::slides::{EXAMPLE_363_LENGTHS, EXAMPLE_366_LENGTHS};
+use nalgebra::Point2;
 
 fn deg<const N: usize>(q: &[f64; N]) -> String {
     let parts: Vec<String> = q
@@ -18,9 +20,9 @@ fn deg<const N: usize>(q: &[f64; N]) -> String {
     parts.join(" ")
 }
 
-fn main() -> Result<(), KinematicsError> {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("Example 363: 2R with l1 = l2 = 0.25 on Y = -0.25988 X + 0.3705");
-    let arm = Planar2R::new(0.25, 0.25)?;
+    let arm = Planar2R::new(EXAMPLE_363_LENGTHS.0, EXAMPLE_363_LENGTHS.1)?;
     for x in [0.41122, 0.2, -0.028188] {
         let target = Point2::new(x, -0.25988 * x + 0.3705);
         let down = arm.inverse(&target, Elbow::Down)?;
@@ -33,7 +35,7 @@ fn main() -> Result<(), KinematicsError> {
     }
 
     println!("Example 366: 2R with l1 = l2 = 1 (chosen) on Y = 1.5, X = 1 - 6t^2 + 4t^3");
-    let arm = Planar2R::new(1.0, 1.0)?;
+    let arm = Planar2R::new(EXAMPLE_366_LENGTHS.0, EXAMPLE_366_LENGTHS.1)?;
     for t in [0.0, 0.25, 0.5, 0.75, 1.0] {
         let target = Point2::new(1.0 - 6.0 * t * t + 4.0 * t * t * t, 1.5);
         let down = arm.inverse(&target, Elbow::Down)?;
@@ -46,17 +48,19 @@ fn main() -> Result<(), KinematicsError> {
     }
 
     println!("SIR-1 (d1 = 1, a2 = 3, a3 = 2): the examples' end points, facing front");
-    let sir1 = Sir1::paper();
-    for p in [
-        [0.0, 3.0, 1.0],
-        [0.0, -3.0, 1.0],
-        [3.0, 0.0, -2.0],
-        [3.0, 0.0, 2.0],
-    ] {
-        let target = Point3::from(p);
-        let down = sir1.inverse(&target, Sir1Configuration::new(Facing::Front, Elbow::Down))?;
-        let up = sir1.inverse(&target, Sir1Configuration::new(Facing::Front, Elbow::Up))?;
-        println!("  {p:?}: down {} deg, up {} deg", deg(&down), deg(&up));
+    let sir1 = paper::arm();
+    for example in [paper::EXAMPLE_1, paper::EXAMPLE_2] {
+        let (p0, pf) = paper::end_points(example);
+        for target in [p0, pf] {
+            let down = sir1.inverse(&target, Sir1Configuration::new(Facing::Front, Elbow::Down))?;
+            let up = sir1.inverse(&target, Sir1Configuration::new(Facing::Front, Elbow::Up))?;
+            println!(
+                "  {:?}: down {} deg, up {} deg",
+                target.coords.as_slice(),
+                deg(&down),
+                deg(&up)
+            );
+        }
     }
 
     println!("PUMA 560, the thesis's formulation with the standard dimensions");

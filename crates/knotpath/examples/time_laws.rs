@@ -1,13 +1,10 @@
-//! Prints the slides' worked time-law examples, computed from their stated conditions, beside
-//! what the slides print.
+//! The time-law stage: the slides' worked time-law examples, computed from their stated
+//! conditions (`knotpath::slides`), beside what the slides print.
 //!
-//! `cargo run -p knotpath-profiles --example seeds`
+//! `cargo run -p knotpath --example time_laws`
 
-use std::f64::consts::PI;
-
-use knotpath_profiles::{Harmonic, Polynomial, Profile, ProfileError};
-
-const DEG: f64 = PI / 180.0;
+use knotpath::profiles::{Polynomial, Profile};
+use knotpath::slides::{self, DEG, ExampleError};
 
 /// One example: its name, the stated conditions, the law computed from them, and the printed
 /// answer of the slides for comparison.
@@ -19,47 +16,47 @@ struct Example {
     printed: &'static str,
 }
 
-fn main() -> Result<(), ProfileError> {
+fn main() -> Result<(), ExampleError> {
     let examples = [
         Example {
             name: "Example 348 (rest-to-rest cubic)",
             conditions: "q(0) = 10 deg, q(1) = 45 deg, q'(0) = q'(1) = 0",
-            law: Polynomial::cubic(0.0, 1.0, 10.0 * DEG, 45.0 * DEG, 0.0, 0.0)?,
+            law: slides::example_348()?,
             unit: ("deg", 1.0 / DEG),
             printed: "a = [10, 0, 105, -70]",
         },
         Example {
             name: "Example 349 (to-rest cubic)",
             conditions: "θ(0) = 10 deg, θ'(0) = 12 deg/s, θ(2) = 45 deg, θ'(2) = 0",
-            law: Polynomial::cubic(0.0, 2.0, 10.0 * DEG, 45.0 * DEG, 12.0 * DEG, 0.0)?,
+            law: slides::example_349()?,
             unit: ("deg", 1.0 / DEG),
             printed: "a = [10, 12, 40.5, -14.5]  (WRONG: gives θ(2) = 80 deg; see docs/errata.md)",
         },
         Example {
             name: "Example 352 (rest-to-rest quintic)",
             conditions: "q(0) = 10 deg, q(1) = 45 deg, zero velocity and acceleration at both ends",
-            law: Polynomial::quintic(0.0, 1.0, 10.0 * DEG, 45.0 * DEG, 0.0, 0.0, 0.0, 0.0)?,
+            law: slides::example_352()?,
             unit: ("deg", 1.0 / DEG),
             printed: "a = [10, 0, 0, 350, -525, 210]",
         },
         Example {
             name: "Example 363 (time law of X along the line)",
             conditions: "X(0) = 0.41122, X(10) = -2.8188e-2, rest to rest",
-            law: Polynomial::cubic(0.0, 10.0, 0.41122, -2.8188e-2, 0.0, 0.0)?,
+            law: slides::example_363_law()?,
             unit: ("m", 1.0),
             printed: "a = [0.41122, 0, -0.01149096, 0.000766064]  (WRONG: ends at +0.028188; see docs/errata.md)",
         },
         Example {
             name: "Example 364 (rotation angle about Z)",
             conditions: "α(0) = 0, α(10) = π rad, rest to rest",
-            law: Polynomial::cubic(0.0, 10.0, 0.0, PI, 0.0, 0.0)?,
+            law: slides::example_364_law()?,
             unit: ("rad", 1.0),
             printed: "a = [0, 0, 3π/100, -π/500] = [0, 0, 0.0942477796, -0.0062831853]",
         },
         Example {
             name: "Example 366 (time law of X along Y = 1.5)",
             conditions: "X(0) = 1, X(1) = -1, rest to rest",
-            law: Polynomial::cubic(0.0, 1.0, 1.0, -1.0, 0.0, 0.0)?,
+            law: slides::example_366_law()?,
             unit: ("m", 1.0),
             printed: "a = [1, 0, -6, 4]",
         },
@@ -83,7 +80,7 @@ fn main() -> Result<(), ProfileError> {
         );
     }
 
-    let harmonic = Harmonic::rest_to_rest(0.0, 1.0, 10.0 * DEG, 45.0 * DEG)?;
+    let harmonic = slides::example_358()?;
     println!("Example 358 (rest-to-rest harmonic), the plot of slide 13.15");
     println!("  q(t) = 27.5 - 17.5 cos(π t) deg; computed:");
     println!("      t      q (deg)    q' (deg/s)   q'' (deg/s²)");

@@ -1,0 +1,52 @@
+//! Speed of the facade's pipeline: the thesis's case planned (knots, six splines, their
+//! report) with each spline method, with and without the Table IV motors, and the slides'
+//! Example 363; and one spline's exact peak and continuity.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use knotpath::cartesian::{THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm};
+use knotpath::kinematics::Elbow;
+use knotpath::pipeline::{EndStates, Pipeline, SplineChoice};
+use knotpath::slides;
+use knotpath::tracking::{TrackingSettings, thesis_motors};
+
+fn benches(c: &mut Criterion) {
+    let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
+    for choice in [
+        SplineChoice::Procedure1,
+        SplineChoice::Procedure2,
+        SplineChoice::Reference,
+    ] {
+        let request = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+            .spline(choice)
+            .end_states(EndStates::Path);
+        c.bench_function(&format!("thesis case, {choice:?}"), |b| {
+            b.iter(|| black_box(&request).plan());
+        });
+    }
+    let tracked = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .end_states(EndStates::Rest)
+        .motors(&thesis_motors(), TrackingSettings::default());
+    c.bench_function("thesis case, Procedure1, six motors", |b| {
+        b.iter(|| black_box(&tracked).plan());
+    });
+    if let Ok((arm, path)) = slides::example_363() {
+        let request = Pipeline::new(&arm, Elbow::Down, &path, slides::EXAMPLE_363_TOLERANCES);
+        c.bench_function("example 363, Procedure1", |b| {
+            b.iter(|| black_box(&request).plan());
+        });
+    }
+    if let Ok(plan) = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES).plan() {
+        let spline = &plan.splines[0];
+        c.bench_function("peak acceleration of a 32-piece quartic", |b| {
+            b.iter(|| black_box(spline).peak(2));
+        });
+        c.bench_function("continuity of a 32-piece quartic", |b| {
+            b.iter(|| black_box(spline).continuity());
+        });
+    }
+}
+
+criterion_group!(pipeline, benches);
+criterion_main!(pipeline);

@@ -1,0 +1,64 @@
+//! # knotpath
+//!
+//! Motion planning for robot manipulators: the facade of the knotpath workspace. It
+//! re-exports each member crate as a module, behind a cargo feature of the same name (all on
+//! by default), and joins them in the thesis's end-to-end [`pipeline`]:
+//!
+//! | module | crate | holds |
+//! |---|---|---|
+//! | [`profiles`] | `knotpath-profiles` | time laws q(t): cubic, quintic, polynomial from any conditions, harmonic, cycloid, trapezoidal, Fourier, Lagrange, Chebyshev |
+//! | [`kinematics`] | `knotpath-kinematics` | the planar 2R, the PUMA 560 (thesis and DH models), the SIR-1 |
+//! | [`cartesian`] | `knotpath-cartesian` | Cartesian paths, curvature, segmentation, knot points within a tolerance |
+//! | [`splines`] | `knotpath-splines` | quartic splines (Procedures 1 and 2), via-point cubics, the least-jerk quintic reference |
+//! | [`tracking`] | `knotpath-tracking` | stepper-motor tracking of joint profiles |
+//! | [`avoidance`] | `knotpath-avoidance` | SIR-1 obstacle avoidance around a sphere-enclosed cube |
+//! | [`pipeline`] | (here) | Cartesian path → knots → joint splines → tracking, with one report |
+//! | [`slides`] | (here) | the slides' worked examples from their stated conditions, and the parameters the slides leave out |
+//!
+//! Take only what you need: `knotpath = { version = "0.1", default-features = false,
+//! features = ["splines"] }` brings the splines (and the profiles they are built on) and
+//! nothing else; or depend on a member crate directly.
+//!
+#![cfg_attr(feature = "pipeline", doc = "```")]
+#![cfg_attr(not(feature = "pipeline"), doc = "```ignore")]
+//! use knotpath::cartesian::{THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm};
+//! use knotpath::pipeline::{EndStates, Pipeline, SplineChoice};
+//!
+//! // The thesis's case: the PUMA 560 along the cycloid, Procedure 1 at rest at both ends.
+//! let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
+//! let plan = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+//!     .spline(SplineChoice::Procedure1)
+//!     .end_states(EndStates::Rest)
+//!     .plan()?;
+//! assert!(plan.report.line_deviation.position <= THESIS_TOLERANCES.position);
+//! println!("{}", plan.report);
+//! # Ok::<(), knotpath::pipeline::PipelineError>(())
+//! ```
+
+#[cfg(feature = "avoidance")]
+pub use knotpath_avoidance as avoidance;
+#[cfg(feature = "cartesian")]
+pub use knotpath_cartesian as cartesian;
+#[cfg(feature = "kinematics")]
+pub use knotpath_kinematics as kinematics;
+#[cfg(feature = "profiles")]
+pub use knotpath_profiles as profiles;
+#[cfg(feature = "splines")]
+pub use knotpath_splines as splines;
+#[cfg(feature = "tracking")]
+pub use knotpath_tracking as tracking;
+
+#[cfg(feature = "pipeline")]
+pub mod pipeline;
+#[cfg(feature = "cartesian")]
+pub mod slides;
+
+/// The README's Rust blocks, compiled and run as doc tests (with every feature).
+#[cfg(all(
+    doctest,
+    feature = "pipeline",
+    feature = "tracking",
+    feature = "avoidance"
+))]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;

@@ -1,0 +1,145 @@
+//! The joint spline of the pipeline: which method joins a joint's knots, and the spline it
+//! gives.
+
+use knotpath_profiles::{Profile, State};
+use knotpath_splines::{
+    Continuity, EndState, Peak, QuarticSpline, QuinticSpline, SplineError, TrackingError,
+};
+
+/// How each joint's knots are joined.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SplineChoice {
+    /// The thesis's Procedure 1 (section 4.1.1): quartics by the local smoothness criterion,
+    /// the last two pieces solved for the end state. The thesis's own choice, and the
+    /// default.
+    #[default]
+    Procedure1,
+    /// The thesis's Procedure 2 (section 4.1.2): the recursion over every piece, two pseudo
+    /// knots in the last two intervals solved for the end state.
+    Procedure2,
+    /// The global reference: the clamped least-jerk quintic spline (C⁴, one banded solve).
+    Reference,
+}
+
+impl SplineChoice {
+    /// The fewest knots the method needs.
+    #[must_use]
+    pub fn min_knots(self) -> usize {
+        match self {
+            Self::Procedure1 | Self::Procedure2 => knotpath_splines::QUARTIC_MIN_KNOTS,
+            Self::Reference => knotpath_splines::QUINTIC_MIN_KNOTS,
+        }
+    }
+
+    /// The spline through (`times`, `values`) from `start` to `end`.
+    ///
+    /// # Errors
+    /// The splines crate's, for bad knots or end states.
+    pub fn fit(
+        self,
+        times: &[f64],
+        values: &[f64],
+        start: EndState,
+        end: EndState,
+    ) -> Result<JointSpline, SplineError> {
+        Ok(match self {
+            Self::Procedure1 => {
+                JointSpline::Quartic(QuarticSpline::procedure1(times, values, start, end)?)
+            }
+            Self::Procedure2 => {
+                JointSpline::Quartic(QuarticSpline::procedure2(times, values, start, end)?)
+            }
+            Self::Reference => {
+                JointSpline::Quintic(QuinticSpline::clamped(times, values, start, end)?)
+            }
+        })
+    }
+}
+
+/// One joint's spline: a quartic (Procedures 1 and 2) or the quintic reference. A
+/// [`Profile`], so it can be sampled, tracked by a motor or handed to any other stage.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JointSpline {
+    /// Procedure 1 or 2.
+    Quartic(QuarticSpline),
+    /// The least-jerk reference.
+    Quintic(QuinticSpline),
+}
+
+impl JointSpline {
+    /// The breakpoints (knots, and the pseudo knots of Procedure 2).
+    #[must_use]
+    pub fn times(&self) -> &[f64] {
+        match self {
+            Self::Quartic(q) => q.piecewise().times(),
+            Self::Quintic(q) => q.piecewise().times(),
+        }
+    }
+
+    /// Number of pieces.
+    #[must_use]
+    pub fn piece_count(&self) -> usize {
+        self.times().len() - 1
+    }
+
+    /// Piece `i`'s coefficients in ascending powers of the local time s = t − tᵢ (5 for a
+    /// quartic, 6 for the quintic); `None` past the last piece.
+    #[must_use]
+    pub fn coefficients(&self, i: usize) -> Option<&[f64]> {
+        match self {
+            Self::Quartic(q) => q.piecewise().coefficients().get(i).map(|c| &c[..]),
+            Self::Quintic(q) => q.piecewise().coefficients().get(i).map(|c| &c[..]),
+        }
+    }
+
+    /// The exact peak of the `derivative`-th derivative (1 velocity, 2 acceleration).
+    #[must_use]
+    pub fn peak(&self, derivative: usize) -> Peak {
+        match self {
+            Self::Quartic(q) => q.piecewise().peak(derivative),
+            Self::Quintic(q) => q.piecewise().peak(derivative),
+        }
+    }
+
+    /// The largest jumps at the breakpoints.
+    #[must_use]
+    pub fn continuity(&self) -> Continuity {
+        match self {
+            Self::Quartic(q) => q.piecewise().continuity(),
+            Self::Quintic(q) => q.piecewise().continuity(),
+        }
+    }
+
+    /// The thesis's tracking error: ∫ (Q − L)² dt against the chords between the knots.
+    #[must_use]
+    pub fn tracking_error(&self) -> TrackingError {
+        match self {
+            Self::Quartic(q) => q.tracking_error(),
+            Self::Quintic(q) => q.tracking_error(),
+        }
+    }
+}
+
+impl Profile for JointSpline {
+    fn start_time(&self) -> f64 {
+        self.times()[0]
+    }
+
+    fn end_time(&self) -> f64 {
+        self.times()[self.times().len() - 1]
+    }
+
+    fn state(&self, t: f64) -> State {
+        match self {
+            Self::Quartic(q) => q.state(t),
+            Self::Quintic(q) => q.state(t),
+        }
+    }
+
+    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+        match self {
+            Self::Quartic(q) => q.sample_positions(times, out),
+            Self::Quintic(q) => q.sample_positions(times, out),
+        }
+    }
+}

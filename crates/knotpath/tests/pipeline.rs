@@ -1,0 +1,423 @@
+//! The pipeline's own behaviour: end states taken from the path (against the 2R's Jacobian,
+//! written out here), knots added for the spline method, the stages' errors, and properties
+//! over random 2R lines.
+
+mod common;
+
+use common::close;
+use knotpath::cartesian::{
+    CartesianError, CartesianPath, GraphCurve, ParametricPath, PathState, Settings, Tolerances,
+    affine,
+};
+use knotpath::kinematics::{Elbow, Planar2R};
+use knotpath::pipeline::{
+    EndStateFailure, EndStates, MAX_SPLINE_CHECK_SAMPLES, PathEnd, Pipeline, PipelineError,
+    SplineChoice,
+};
+use knotpath::profiles::{Polynomial, Profile};
+use knotpath::slides::{self, EXAMPLE_363_TOLERANCES};
+use knotpath::splines::EndState;
+use knotpath::tracking::{StepperMotor, TrackingError, TrackingSettings, thesis_motors};
+use std::f64::consts::PI;
+
+use nalgebra::{Matrix2, Point3, UnitQuaternion, Vector2, Vector3};
+use proptest::prelude::*;
+
+const L: f64 = 0.25;
+
+/// A 2R line whose X law leaves and arrives moving: X from 0.35 to 0.0 m in 2 s with end
+/// velocities −0.3 and −0.1 m/s, on Y = 0.5 X + 0.1 (0.445 m and 0.1 m from the base).
+fn moving_line() -> impl CartesianPath {
+    let x = Polynomial::cubic(0.0, 2.0, 0.35, 0.0, -0.3, -0.1).expect("valid law");
+    GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid path")
+}
+
+/// The 2R's joint velocity and acceleration for a tip velocity v and acceleration a at
+/// joints q, by hand: v = J q', a = J q'' + b(q, q') with
+/// b = (−l1 c1 q1'² − l2 c12 (q1' + q2')², −l1 s1 q1'² − l2 s12 (q1' + q2')²).
+fn joint_rates(q: [f64; 2], v: Vector2<f64>, a: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+    let (s1, c1) = q[0].sin_cos();
+    let (s12, c12) = (q[0] + q[1]).sin_cos();
+    let j = Matrix2::new(-L * s1 - L * s12, -L * s12, L * c1 + L * c12, L * c12);
+    let inverse = j.try_inverse().expect("away from the singularity");
+    let qd = inverse * v;
+    let d12 = qd[0] + qd[1];
+    let b = Vector2::new(
+        -L * c1 * qd[0] * qd[0] - L * c12 * d12 * d12,
+        -L * s1 * qd[0] * qd[0] - L * s12 * d12 * d12,
+    );
+    (qd, inverse * (a - b))
+}
+
+#[test]
+fn end_states_from_the_path_match_the_jacobian() {
+    let arm = Planar2R::new(L, L).expect("valid");
+    let path = moving_line();
+    let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .plan()
+        .expect("reachable");
+    for (knot, end) in [(plan.knots[0], 0), (plan.knots[plan.knots.len() - 1], 1)] {
+        let s = path.state(knot.time);
+        let v = Vector2::new(s.velocity.x, s.velocity.y);
+        let a = Vector2::new(s.acceleration.x, s.acceleration.y);
+        let (qd, qdd) = joint_rates(knot.joints, v, a);
+        for (j, spline) in plan.splines.iter().enumerate() {
+            let (start, finish) = plan.end_states[j];
+            let e = if end == 0 { start } else { finish };
+            // The stencils (step 1e-4 of the duration, docs/pipeline.md §2): velocity to
+            // 1e-10, acceleration to 1e-6, relative (measured: 6e-11 and 1.9e-7 at worst).
+            close(e.velocity, qd[j], 1e-10);
+            close(e.acceleration, qdd[j], 1e-6);
+            // The spline meets the state it was given.
+            let at = spline.state(knot.time);
+            close(at.velocity, e.velocity, 1e-9);
+            close(at.acceleration, e.acceleration, 1e-7);
+        }
+    }
+    // At rest instead, the splines stop where the path does not.
+    let rest = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .end_states(EndStates::Rest)
+        .plan()
+        .expect("reachable");
+    assert_eq!(rest.splines[0].velocity(0.0), 0.0);
+    assert!(rest.report.spline_deviation.position > plan.report.spline_deviation.position);
+}
+
+#[test]
+fn given_end_states_are_used_and_counted() {
+    let (arm, path) = slides::example_363().expect("valid");
+    let given = vec![
+        (
+            EndState {
+                velocity: 0.01,
+                acceleration: 0.0,
+            },
+            EndState::REST,
+        ),
+        (EndState::REST, EndState::REST),
+    ];
+    let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .end_states(EndStates::Given(given.clone()))
+        .plan()
+        .expect("reachable");
+    assert_eq!(plan.end_states, given);
+    close(plan.splines[0].velocity(0.0), 0.01, 1e-12);
+    let error = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .end_states(EndStates::Given(given[..1].to_vec()))
+        .plan()
+        .expect_err("one pair for two joints");
+    assert!(matches!(
+        error,
+        PipelineError::EndStateCount {
+            joints: 2,
+            given: 1
+        }
+    ));
+    assert_eq!(
+        error.to_string(),
+        "end states given for 1 joints, the arm has 2"
+    );
+}
+
+#[test]
+fn knots_are_added_when_the_method_needs_more() {
+    // A loose tolerance: the Cartesian stage is content with the two ends.
+    let (arm, path) = slides::example_363().expect("valid");
+    let loose = Tolerances {
+        position: 1.0,
+        ..EXAMPLE_363_TOLERANCES
+    };
+    for (choice, knots, added) in [
+        (SplineChoice::Reference, 2, 0),
+        (SplineChoice::Procedure1, 3, 1),
+        (SplineChoice::Procedure2, 3, 1),
+    ] {
+        let plan = Pipeline::new(&arm, Elbow::Down, &path, loose)
+            .spline(choice)
+            .plan()
+            .expect("reachable");
+        assert_eq!((plan.report.knots, plan.report.added_knots), (knots, added));
+        // The joint-space lines are measured again over the final knots.
+        assert!(
+            plan.report.line_deviation.samples >= (knots - 1) * Settings::default().dense_samples
+        );
+        if added == 1 {
+            // The added knot is the path's pose at the middle time, reached exactly.
+            let k = plan.knots[1];
+            assert_eq!(k.time, 5.0);
+            let tip = arm.tip(&k.joints);
+            let p = path.position(5.0);
+            assert!((tip.x - p.x).abs() < 1e-15 && (tip.y - p.y).abs() < 1e-15);
+        }
+    }
+}
+
+#[test]
+fn added_knots_respect_the_knot_cap() {
+    let (arm, path) = slides::example_363().expect("valid");
+    let loose = Tolerances {
+        position: 1.0,
+        ..EXAMPLE_363_TOLERANCES
+    };
+    let capped = Settings {
+        max_knots: 2,
+        ..Settings::default()
+    };
+    let e = Pipeline::new(&arm, Elbow::Down, &path, loose)
+        .settings(capped)
+        .plan()
+        .expect_err("Procedure 1 needs a third knot");
+    assert!(
+        matches!(
+            e,
+            PipelineError::Cartesian(CartesianError::TooManyKnots { max: 2 })
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn errors_name_the_stage_and_the_value() {
+    let (arm, path) = slides::example_363().expect("valid");
+    let plan = |p: Pipeline<'_, Planar2R, _>| p.plan().expect_err("refused");
+    let base = || Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES);
+    for samples in [0, MAX_SPLINE_CHECK_SAMPLES + 1] {
+        let e = plan(base().check_samples(samples));
+        assert!(
+            matches!(e, PipelineError::OutOfRange { name: "spline check samples", value, .. } if value == samples)
+        );
+    }
+    let bad = Tolerances {
+        position: -1.0,
+        ..EXAMPLE_363_TOLERANCES
+    };
+    let e = plan(Pipeline::new(&arm, Elbow::Down, &path, bad));
+    assert!(matches!(e, PipelineError::Cartesian(_)), "{e}");
+    assert!(e.to_string().contains("-1"), "{e}");
+    // A path out of reach: the 2R's reach is 0.5 m.
+    let far = GraphCurve::planar(
+        Polynomial::cubic(0.0, 1.0, 0.2, 0.9, 0.0, 0.0).expect("valid"),
+        affine(0.0, 0.1),
+        UnitQuaternion::identity(),
+    )
+    .expect("valid");
+    let e = Pipeline::new(&arm, Elbow::Down, &far, EXAMPLE_363_TOLERANCES)
+        .plan()
+        .expect_err("unreachable");
+    assert!(
+        matches!(
+            e,
+            PipelineError::Cartesian(CartesianError::Kinematics { .. })
+        ),
+        "{e}"
+    );
+    // Six motors for two joints.
+    let e = plan(base().motors(&thesis_motors(), TrackingSettings::default()));
+    assert!(
+        matches!(
+            e,
+            PipelineError::Tracking(TrackingError::LengthMismatch {
+                profiles: 2,
+                motors: 6
+            })
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn tracked_by_motors_the_report_carries_each_motor() {
+    let (arm, path) = slides::example_363().expect("valid");
+    // The Table IV motor driving each joint directly (no gear): 3.5 rad/s², far above the
+    // 0.62 rad/s² the splines ask for.
+    let motors: Vec<StepperMotor> = thesis_motors()[..2]
+        .iter()
+        .map(|m| m.with_gear_ratio(1.0).expect("positive"))
+        .collect();
+    let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .motors(&motors, TrackingSettings::default())
+        .plan()
+        .expect("trackable");
+    let tracking = plan.tracking.as_ref().expect("motors given");
+    for (j, joint) in plan.report.joints.iter().enumerate() {
+        let m = joint.motor.expect("motors given");
+        assert_eq!(m, tracking.joints[j].report);
+        // A slow 10 s move: followed within half a step, no limit reached.
+        assert!(
+            m.limit.is_none() && m.max_error <= 0.5 * m.resolution * (1.0 + 1e-9),
+            "{m}"
+        );
+    }
+    assert!(plan.report.to_string().contains("motor: step"));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Random lines inside the 2R's annulus, every spline method: the knots meet the
+    /// tolerance along the joint-space lines, the splines interpolate the knots, are C²,
+    /// and their exact peaks bound dense samples.
+    #[test]
+    fn random_lines_through_the_pipeline(
+        r0 in 0.15f64..0.45, a0 in 0.2f64..1.3, r1 in 0.15f64..0.45, a1 in 1.6f64..2.9,
+        method in 0usize..3, rest in any::<bool>(),
+    ) {
+        let arm = Planar2R::new(L, L).expect("valid");
+        let (x0, y0, x1, y1) = (r0 * a0.cos(), r0 * a0.sin(), r1 * a1.cos(), r1 * a1.sin());
+        prop_assume!((x1 - x0).abs() > 0.05);
+        let slope = (y1 - y0) / (x1 - x0);
+        let x = Polynomial::cubic(0.0, 4.0, x0, x1, 0.0, 0.0).expect("valid");
+        let path = GraphCurve::planar(x, affine(slope, y0 - slope * x0), UnitQuaternion::identity())
+            .expect("valid");
+        let choice = [SplineChoice::Procedure1, SplineChoice::Procedure2, SplineChoice::Reference][method];
+        let ends = if rest { EndStates::Rest } else { EndStates::Path };
+        // Every such line is inside the reach (0 < |p| < 0.5 m): only a pose the inverse
+        // cannot take (none expected) may fail, and then with the kinematics' error.
+        let plan = match Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .spline(choice)
+            .end_states(ends)
+            .plan()
+        {
+            Ok(plan) => plan,
+            Err(PipelineError::Cartesian(CartesianError::Kinematics { .. })) => return Ok(()),
+            Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
+        };
+        let r = &plan.report;
+        if r.unmet == 0 {
+            prop_assert!(r.line_deviation.position <= EXAMPLE_363_TOLERANCES.position);
+        }
+        for (j, spline) in plan.splines.iter().enumerate() {
+            for (t, q) in plan.times().iter().zip(plan.joint(j)) {
+                prop_assert!((spline.position(*t) - q).abs() < 1e-9 * q.abs().max(1.0));
+            }
+            let c = &r.joints[j].continuity;
+            let v_scale = r.joints[j].peak_velocity.value.abs().max(1.0);
+            let a_scale = r.joints[j].peak_acceleration.value.abs().max(1.0);
+            prop_assert!(c.position.value.abs() < 1e-12);
+            prop_assert!(c.velocity.value.abs() < 1e-9 * v_scale);
+            prop_assert!(c.acceleration.value.abs() < 1e-7 * a_scale, "{c:?}");
+            let (v, a) = (0..=4000).fold((0.0f64, 0.0f64), |(v, a), k| {
+                let s = spline.state(4.0 * f64::from(k) / 4000.0);
+                (v.max(s.velocity.abs()), a.max(s.acceleration.abs()))
+            });
+            prop_assert!(r.joints[j].peak_velocity.value.abs() >= v * (1.0 - 1e-12));
+            prop_assert!(r.joints[j].peak_acceleration.value.abs() >= a * (1.0 - 1e-12));
+        }
+    }
+}
+
+/// The 2R tip for the joint path θ(t) with rates θ′ and θ″, as a path state.
+fn tip_state(q: [f64; 2], dq: [f64; 2], ddq: [f64; 2]) -> PathState {
+    let [p, v, a] = knotpath_testkit::planar_2r_tip(L, L, q, dq, ddq);
+    PathState {
+        position: Point3::new(p[0], p[1], 0.0),
+        velocity: Vector3::new(v[0], v[1], 0.0),
+        acceleration: Vector3::new(a[0], a[1], 0.0),
+    }
+}
+
+/// θ1 crosses the joint limit π for a moment right after the start (inside the stencils'
+/// samples, before any knot): the end state is refused, naming the jump, instead of a
+/// difference across a whole turn.
+#[test]
+fn an_end_across_a_joint_limit_is_refused() {
+    let path = ParametricPath::new(
+        0.0,
+        1.0,
+        |t: f64| {
+            let (w, c) = (1e-4, 4e-4);
+            let u = (t - c) / w;
+            let g = 3e-4 * (-u * u).exp();
+            let (g1, g2) = (g * (-2.0 * u / w), g * ((4.0 * u * u - 2.0) / (w * w)));
+            tip_state(
+                [PI - 1e-4 + g - 0.05 * t, 1.5 + 0.2 * t],
+                [g1 - 0.05, 0.2],
+                [g2, 0.0],
+            )
+        },
+        |_| UnitQuaternion::identity(),
+    )
+    .expect("valid");
+    let arm = Planar2R::new(L, L).expect("valid");
+    let loose = Tolerances {
+        position: 1e-2,
+        ..EXAMPLE_363_TOLERANCES
+    };
+    let e = Pipeline::new(&arm, Elbow::Down, &path, loose)
+        .plan()
+        .expect_err("θ1 leaves its limits");
+    assert!(
+        matches!(
+            e,
+            PipelineError::EndState {
+                end: PathEnd::Start,
+                joint: 0,
+                reason: EndStateFailure::Jump { .. }
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("jumps"), "{e}");
+}
+
+/// Into full reach, where the 2R is singular: moving at 0.1 m/s, θ2 ∝ √(tf − t) and its
+/// velocity is unbounded; at rest (a rest-to-rest law), θ2 ∝ |tf − t| and its acceleration
+/// is lost to the ill-conditioned inverse. Either way the stencils at h and 2h disagree and
+/// the end state is refused with advice; given end states (here rest) plan.
+#[test]
+fn an_end_at_a_singularity_is_refused() {
+    let (c, s) = (0.5f64.cos(), 0.5f64.sin());
+    let arm = Planar2R::new(L, L).expect("valid");
+    let radial = |v0: f64, v1: f64| {
+        let law = Polynomial::cubic(0.0, 1.0, 0.3 * c, 0.5 * c, v0 * c, v1 * c).expect("valid");
+        GraphCurve::planar(law, affine(s / c, 0.0), UnitQuaternion::identity()).expect("valid")
+    };
+    for path in [radial(0.2, 0.1), radial(0.0, 0.0)] {
+        let e = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .plan()
+            .expect_err("a singular end");
+        assert!(
+            matches!(
+                e,
+                PipelineError::EndState {
+                    end: PathEnd::End,
+                    reason: EndStateFailure::NotSmooth { .. },
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("give the end states"), "{e}");
+        Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .end_states(EndStates::Rest)
+            .plan()
+            .expect("given end states");
+    }
+}
+
+/// A path that starts late (a Unix time) gets the same end states as at t = 0: the stencils'
+/// offsets are exact whatever the time.
+#[test]
+fn a_late_start_changes_nothing() {
+    let arm = Planar2R::new(L, L).expect("valid");
+    let at = |t0: f64| {
+        let x = Polynomial::cubic(t0, t0 + 2.0, 0.35, 0.0, -0.3, -0.1).expect("valid law");
+        let path = GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity())
+            .expect("valid path");
+        Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .plan()
+            .expect("reachable")
+    };
+    let (early, late) = (at(0.0), at(1.7e9));
+    for (a, b) in early.end_states.iter().zip(&late.end_states) {
+        for (x, y) in [(a.0, b.0), (a.1, b.1)] {
+            close(y.velocity, x.velocity, 1e-6);
+            close(y.acceleration, x.acceleration, 1e-3);
+        }
+    }
+    close(
+        late.report.spline_deviation.position,
+        early.report.spline_deviation.position,
+        1e-3,
+    );
+}
