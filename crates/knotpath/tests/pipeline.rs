@@ -421,3 +421,20 @@ fn a_late_start_changes_nothing() {
         1e-3,
     );
 }
+
+/// A path of 1e-6 s at t = 1e9 s (8 ulps): its stencil step is below the time's rounding; refused
+/// with advice instead of dividing by zero (the earlier stages take it).
+#[test]
+fn a_path_too_short_for_its_time_is_refused() {
+    let arm = Planar2R::new(L, L).expect("valid");
+    let x = Polynomial::cubic(1e9, 1e9 + 1e-6, 0.35, 0.3, 0.0, 0.0).expect("valid law");
+    let path = GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid");
+    match Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES).plan() {
+        Err(PipelineError::EndState {
+            reason: EndStateFailure::StepTooSmall { time },
+            ..
+        }) => assert_eq!(time, 1e9),
+        // The earlier stages may refuse it first; never a plan with NaN end states.
+        other => panic!("{:?}", other.map(|p| p.end_states)),
+    }
+}

@@ -107,44 +107,51 @@ fn summary(name: &str, plan: &Plan) -> String {
     out
 }
 
+/// Plans an example and checks it against the brute force: the straight path collides (by
+/// the independent check and by the crate's), the planned one clears both the sphere and the
+/// cube, and the brute force finds nothing below the crate's certified bound.
+fn planned(name: &str, points: [[f64; 3]; 2], mode: Mode) -> (Sir1, Plan) {
+    let (arm, plan) = example(points);
+    assert_eq!(plan.mode, Some(mode), "{name}");
+    let (sphere, cube) = brute_force(&arm, &plan, true, 200, 50);
+    assert!(sphere < 0.0 && cube < 0.0, "{name}: {sphere} {cube}");
+    assert!(plan.straight.min_sphere().1.value < 0.0);
+    let (sphere, cube) = brute_force(&arm, &plan, false, 2000, 200);
+    assert!(sphere > 0.0 && cube > 0.0, "{name}: {sphere} {cube}");
+    assert!(plan.verification.is_clear());
+    assert!(sphere >= plan.verification.certified() - 1e-12);
+    assert!(sphere >= plan.verification.min_sphere().1.value - 1e-12);
+    (arm, plan)
+}
+
+/// Example 1, Figures 4 and 5: (0, 3, 1) → (0, −3, 1), over the obstacle (mode 0).
 #[test]
-fn sir1_examples_1_and_2() {
-    let mut out = String::new();
-    for (name, points, mode) in [
-        ("Example 1", paper::EXAMPLE_1, Mode::Over),
-        ("Example 2", paper::EXAMPLE_2, Mode::Around),
-    ] {
-        let (arm, plan) = example(points);
-        assert_eq!(plan.mode, Some(mode), "{name}");
-        // The straight path collides, by the independent check and by the crate's.
-        let (sphere, cube) = brute_force(&arm, &plan, true, 200, 50);
-        assert!(sphere < 0.0 && cube < 0.0, "{name}: {sphere} {cube}");
-        assert!(plan.straight.min_sphere().1.value < 0.0);
-        // The planned path clears both, and the crate's minima are the brute force's up to
-        // its sampling (it finds no smaller value than the crate's certified bound).
-        let (sphere, cube) = brute_force(&arm, &plan, false, 2000, 200);
-        assert!(sphere > 0.0 && cube > 0.0, "{name}: {sphere} {cube}");
-        assert!(plan.verification.is_clear());
-        assert!(sphere >= plan.verification.certified() - 1e-12);
-        assert!(sphere >= plan.verification.min_sphere().1.value - 1e-12);
-        if name == "Example 1" {
-            // Halfway along the straight path θ1 = 0 and the tip is at (3, 0, 1), √2 from the
-            // centre: √2 − 2 to the sphere. It is inside the cube too (|x − 4| = |z| = 1 below
-            // the half edge 2/√3), 2/√3 − 1 from its faces x = 4 − 2/√3 and z = 2/√3 (by hand).
-            let mut q = [0.0; 3];
-            plan.straight_path.positions_into(0.5, &mut q);
-            let tip = arm.tip(&q);
-            close(tip.x, 3.0, 1e-12);
-            close(tip.y, 0.0, 1e-12);
-            close(tip.z, 1.0, 1e-12);
-            close(
-                (tip - Point3::new(4.0, 0.0, 0.0)).norm() - 2.0,
-                2f64.sqrt() - 2.0,
-                1e-12,
-            );
-            close(cube_distance(&tip), 1.0 - 2.0 / 3f64.sqrt(), 1e-12);
-        }
-        out += &summary(name, &plan);
-    }
-    insta::assert_snapshot!(out);
+fn sir1_example_1_goes_over() {
+    let (arm, plan) = planned("Example 1", paper::EXAMPLE_1, Mode::Over);
+    // Halfway along the straight path θ1 = 0 and the tip is at (3, 0, 1), √2 from the
+    // centre: √2 − 2 to the sphere. It is inside the cube too (|x − 4| = |z| = 1 below the
+    // half edge 2/√3), 2/√3 − 1 from its faces x = 4 − 2/√3 and z = 2/√3 (by hand).
+    let mut q = [0.0; 3];
+    plan.straight_path.positions_into(0.5, &mut q);
+    let tip = arm.tip(&q);
+    close(tip.x, 3.0, 1e-12);
+    close(tip.y, 0.0, 1e-12);
+    close(tip.z, 1.0, 1e-12);
+    close(
+        (tip - Point3::new(4.0, 0.0, 0.0)).norm() - 2.0,
+        2f64.sqrt() - 2.0,
+        1e-12,
+    );
+    close(cube_distance(&tip), 1.0 - 2.0 / 3f64.sqrt(), 1e-12);
+    insta::assert_snapshot!(summary("Example 1", &plan));
+}
+
+/// Example 2, Figures 6 and 7: (3, 0, −2) → (3, 0, 2), around the obstacle by θ1 (mode 1),
+/// from elbow down to elbow up (each end clears the sphere in one elbow only).
+#[test]
+fn sir1_example_2_goes_around() {
+    let (_, plan) = planned("Example 2", paper::EXAMPLE_2, Mode::Around);
+    let [first, last] = plan.configurations.expect("planned from points");
+    assert_ne!(first.elbow, last.elbow);
+    insta::assert_snapshot!(summary("Example 2", &plan));
 }

@@ -117,6 +117,13 @@ where
     // A step the knot's time can carry exactly, so that the sample offsets are k·step however
     // late the path starts.
     let step = (knot.time + step) - knot.time;
+    if step == 0.0 || !step.is_finite() {
+        return Err(PipelineError::EndState {
+            end,
+            joint: 0,
+            reason: EndStateFailure::StepTooSmall { time: knot.time },
+        });
+    }
     let mut samples = [knot.joints; 9];
     for k in 1..samples.len() {
         let near = samples[k - 1];
@@ -178,6 +185,12 @@ pub enum EndStateFailure {
         /// The later sample's time, s.
         time: f64,
     },
+    /// The path is too short for its time: a step of [`END_STATE_STEP`] of its duration is
+    /// lost in rounding at the end's time.
+    StepTooSmall {
+        /// The end's time, s.
+        time: f64,
+    },
     /// The stencils at h and at 2h disagree by more than [`END_STATE_AGREEMENT`]: the joint
     /// motion is not smooth there (a singularity, a corner, or an end that is not C² in
     /// joint space).
@@ -195,6 +208,10 @@ impl std::fmt::Display for EndStateFailure {
             Self::Jump { from, to, time } => write!(
                 f,
                 "it jumps from {from} rad to {to} rad at {time} s (a joint limit crossed)"
+            ),
+            Self::StepTooSmall { time } => write!(
+                f,
+                "the path is too short to differentiate at {time} s (its duration is lost in rounding there); give the end states instead"
             ),
             Self::NotSmooth {
                 velocity,
