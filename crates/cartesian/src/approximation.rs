@@ -112,7 +112,7 @@ where
             target_angle,
             tolerances.angle,
             f64::from(settings.divisor),
-            settings.max_line_iterations,
+            (settings.max_line_iterations, settings.max_knots),
             &mut lines,
         )?;
     }

@@ -28,15 +28,14 @@ impl PathState {
     }
 }
 
-/// A speed counts as zero (the path is stationary) when it is below this fraction both of
-/// |P̈|·(tf − t0) and of the path's speed scale, the largest of its speeds at t0, at the
-/// middle and at tf.
+/// A speed counts as zero (the path is stationary) when it is below this fraction of the
+/// path's speed scale, the largest of its speeds at t0, at the middle and at tf.
 ///
 /// The velocity of a path that stops is a difference of terms of the size of its speeds, so
 /// its rounding residue is about 1e-16 of them; the threshold sits well above the residue and
-/// far below any speed at which the direction of motion is still well defined. The second
-/// scale keeps a short, sharp feature (a large |P̈| for a short time) from being taken for a
-/// stop.
+/// far below any speed at which the direction of motion is still well defined. Being a
+/// speed scale (not |P̈|·(tf − t0)), it keeps a short, sharp feature (a large |P̈| for a short
+/// time) from being taken for a stop.
 pub const STATIONARY_SPEED_RATIO: f64 = 1e-10;
 
 /// An end-effector path: a position with its derivatives, and an orientation, over a time
@@ -87,7 +86,7 @@ pub trait CartesianPath {
     ///
     /// # Errors
     /// [`CartesianError::Stationary`] where the path does not move (speed below
-    /// [`STATIONARY_SPEED_RATIO`] of |P̈|·(tf − t0)), e.g. at the cycloid's cusps;
+    /// [`STATIONARY_SPEED_RATIO`] of the path's speed scale), e.g. at the cycloid's cusps;
     /// [`CartesianError::NonFinite`] for a NaN time.
     fn curvature(&self, t: f64) -> Result<f64, CartesianError> {
         let state = self.state(checked_time(t)?);
@@ -169,14 +168,12 @@ fn speed_scale<P: CartesianPath + ?Sized>(path: &P) -> f64 {
 }
 
 /// Whether the path is stationary in `state` (see [`STATIONARY_SPEED_RATIO`]). The speed
-/// scale is sampled only when the speed is small against the acceleration.
+/// scale is always sampled: no test on the acceleration alone can tell a residue velocity from
+/// motion where the acceleration is a residue too (a rest-to-rest cycloid law's end).
 pub(crate) fn is_stationary<P: CartesianPath + ?Sized>(path: &P, state: &PathState) -> bool {
     let speed = state.velocity.norm();
     if speed == 0.0 {
         return true;
-    }
-    if speed > STATIONARY_SPEED_RATIO * state.acceleration.norm() * path.duration() {
-        return false;
     }
     let scale = speed_scale(path);
     scale == 0.0 || speed <= STATIONARY_SPEED_RATIO * scale

@@ -4,7 +4,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use nalgebra::{Unit, Vector3};
+use nalgebra::{Point3, Unit, Vector3};
 
 use crate::error::{CartesianError, finite};
 use crate::path::CartesianPath;
@@ -91,13 +91,23 @@ pub struct LineSegment {
 }
 
 /// θ = acos(T·L), computed as atan2(|T × L|, T·L) (the same angle, accurate for short
-/// chords where acos loses half its digits). A chord of zero length after a positive time
-/// (the path came back to its start) counts as π: too long.
-fn chord_angle(tangent: &Unit<Vector3<f64>>, chord: &Vector3<f64>) -> f64 {
+/// chords where acos loses half its digits), for the chord from the path at `t0` to `tf`.
+///
+/// A chord of zero length is one of two things. If the path at the middle time has not moved
+/// either, the path has not yet moved measurably (near a rest, below the positions' rounding):
+/// θ = 0, too short. Otherwise it came back to its start: π, too long.
+fn chord_angle<P: CartesianPath + ?Sized>(
+    path: &P,
+    tangent: &Unit<Vector3<f64>>,
+    (t0, p0): (f64, Point3<f64>),
+    tf: f64,
+) -> f64 {
+    let chord = path.position(tf) - p0;
     if chord.norm() == 0.0 {
-        return PI;
+        let middle = path.position(0.5 * (t0 + tf)) - p0;
+        return if middle.norm() == 0.0 { 0.0 } else { PI };
     }
-    tangent.cross(chord).norm().atan2(tangent.dot(chord))
+    tangent.cross(&chord).norm().atan2(tangent.dot(&chord))
 }
 
 /// Approximates the path segment [start, end] by line segments (section 3.3 with the
@@ -112,19 +122,25 @@ fn chord_angle(tangent: &Unit<Vector3<f64>>, chord: &Vector3<f64>) -> f64 {
 /// The thesis's steps can cycle (forward to the segment's end, back by half, forward by half
 /// again, …). A safeguard keeps the bracket of the longest Tf found too short and the shortest
 /// found too long; a step that would leave it bisects it instead, so the search converges
-/// wherever θ grows with Tf. The cap catches the rest.
+/// wherever θ grows with Tf. The cap catches the rest; `max_lines` (the knot cap) bounds the
+/// lines.
 pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
     path: &P,
     segment: (usize, f64, f64),
     target_angle: f64,
     band: f64,
     divisor: f64,
-    max_iterations: usize,
+    (max_iterations, max_lines): (usize, usize),
     lines: &mut Vec<LineSegment>,
 ) -> Result<(), CartesianError> {
     let (index, start, end) = segment;
     let mut t0 = start;
     while t0 < end {
+        // Every line ends in a knot: more lines than knots allowed is an error, never a
+        // search that runs on.
+        if lines.len() >= max_lines {
+            return Err(CartesianError::TooManyKnots { max: max_lines });
+        }
         let tangent = match path.tangent(t0) {
             Ok(tangent) => tangent,
             // The path does not move near T0: no direction to measure θ from. One line to the
@@ -151,7 +167,7 @@ pub(crate) fn approximate_segment<P: CartesianPath + ?Sized>(
         let mut long = f64::INFINITY;
         let line = loop {
             iterations += 1;
-            let angle = chord_angle(&tangent, &(path.position(tf) - p0));
+            let angle = chord_angle(path, &tangent, (t0, p0), tf);
             let gap = target_angle - angle;
             if gap.abs() < band || (gap > 0.0 && tf == end) {
                 break (tf, angle, false);
@@ -214,7 +230,7 @@ mod tests {
     fn angle(t0: f64, tf: f64) -> f64 {
         let path = ThesisCycloid::with_scale(1.0, 0.0, 1.0).expect("valid");
         let tangent = path.tangent(t0).expect("moving");
-        chord_angle(&tangent, &(path.position(tf) - path.position(t0)))
+        chord_angle(&path, &tangent, (t0, path.position(t0)), tf)
     }
 
     #[test]
@@ -249,9 +265,30 @@ mod tests {
     }
 
     #[test]
-    fn a_chord_back_to_the_start_is_too_long() {
-        let tangent = Vector3::x_axis();
-        assert_eq!(chord_angle(&tangent, &Vector3::zeros()), PI);
+    fn a_zero_chord_is_too_long_after_a_loop_and_too_short_before_any_motion() {
+        use crate::ParametricPath;
+        use crate::path::PathState;
+        use nalgebra::UnitQuaternion;
+        // A full circle in 1 s: back at its start at t = 1, elsewhere at t = 0.5.
+        let circle = ParametricPath::new(
+            0.0,
+            1.0,
+            |t: f64| {
+                let (s, c) = (TAU * t).sin_cos();
+                PathState {
+                    position: Point3::new(c, s, 0.0),
+                    velocity: Vector3::new(-TAU * s, TAU * c, 0.0),
+                    acceleration: Vector3::new(-TAU * TAU * c, -TAU * TAU * s, 0.0),
+                }
+            },
+            |_| UnitQuaternion::identity(),
+        )
+        .expect("valid");
+        let tangent = Vector3::y_axis();
+        let start = (0.0, Point3::new(1.0, 0.0, 0.0));
+        assert_eq!(chord_angle(&circle, &tangent, start, 1.0), PI);
+        // Not moved at all over [0, 1e-300]: too short.
+        assert_eq!(chord_angle(&circle, &tangent, start, 1e-300), 0.0);
     }
 
     #[test]

@@ -330,3 +330,55 @@ fn line_search_works_from_a_quintic_rest() {
         );
     }
 }
+
+/// A short rest-to-rest cycloid law on a 2R line (30 ms, 50 ms). At the rest the law's
+/// acceleration vanishes too, and its velocity is a rounding residue (1.8e-15 m/s, pointing
+/// backwards): the tangent was taken from it, every chord looked too long, the line search
+/// stepped back to the time resolution, where chords are exactly zero and counted as a return
+/// to the start, and pushed millions of lines of 1e-15 s (a hang with unbounded memory). Now
+/// the residue is a stop (the tangent is the direction of departure), a zero chord whose
+/// midpoint has not moved either is too short, and lines beyond the knot cap are an error.
+#[test]
+fn a_chord_below_rounding_at_a_rest_is_too_short_not_a_return() {
+    for duration in [0.03, 0.05] {
+        let law =
+            knotpath_profiles::Cycloid::rest_to_rest(0.0, duration, 0.35, 0.0).expect("valid law");
+        let path = knotpath_cartesian::GraphCurve::planar(
+            law,
+            knotpath_cartesian::affine(0.5, 0.1),
+            UnitQuaternion::identity(),
+        )
+        .expect("valid path");
+        let arm = Planar2R::new(0.25, 0.25).expect("valid");
+        let tolerances = Tolerances {
+            curvature: 1.0,
+            polygon_area: 0.01,
+            angle: 0.01,
+            position: 5e-4,
+            orientation: 1.0,
+        };
+        let plan = approximate(&arm, Elbow::Down, &path, &tolerances, &Settings::default())
+            .expect("reachable");
+        // A straight line: one line segment, knots from the arm's nonlinearity only.
+        assert_eq!(plan.report.lines.len(), 1, "T = {duration}");
+        assert!(plan.report.dense.position <= tolerances.position);
+    }
+}
+
+#[test]
+fn the_tangent_at_a_cycloid_rest_is_the_direction_of_departure() {
+    let law = knotpath_profiles::Cycloid::rest_to_rest(0.0, 0.03, 0.35, 0.0).expect("valid law");
+    let path = knotpath_cartesian::GraphCurve::planar(
+        law,
+        knotpath_cartesian::affine(0.5, 0.1),
+        UnitQuaternion::identity(),
+    )
+    .expect("valid path");
+    // X falls from 0.35 to 0 along Y = 0.5 X + 0.1: departure along −(1, 0.5)/√1.25, and the
+    // arrival at t = 0.03 comes from the same direction.
+    let along = -Vector3::new(1.0, 0.5, 0.0).normalize();
+    for t in [0.0, 0.03] {
+        let u = path.tangent(t).expect("a direction");
+        assert!((u.into_inner() - along).norm() < 1e-9, "t = {t}: {u:?}");
+    }
+}

@@ -361,9 +361,10 @@ fn an_end_across_a_joint_limit_is_refused() {
 }
 
 /// Into full reach, where the 2R is singular: moving at 0.1 m/s, θ2 ∝ √(tf − t) and its
-/// velocity is unbounded; at rest (a rest-to-rest law), θ2 ∝ |tf − t| and its acceleration
-/// is lost to the ill-conditioned inverse. Either way the stencils at h and 2h disagree and
-/// the end state is refused with advice; given end states (here rest) plan.
+/// velocity is unbounded; at rest (a rest-to-rest law, over 1 s or 1,000 s), θ2 ∝ |tf − t|
+/// and its acceleration is lost to the ill-conditioned inverse. Either way the stencils at h
+/// and 2h disagree and the end state is refused with advice; given end states (here rest)
+/// plan.
 #[test]
 fn an_end_at_a_singularity_is_refused() {
     let (c, s) = (0.5f64.cos(), 0.5f64.sin());
@@ -372,7 +373,11 @@ fn an_end_at_a_singularity_is_refused() {
         let law = Polynomial::cubic(0.0, 1.0, 0.3 * c, 0.5 * c, v0 * c, v1 * c).expect("valid");
         GraphCurve::planar(law, affine(s / c, 0.0), UnitQuaternion::identity()).expect("valid")
     };
-    for path in [radial(0.2, 0.1), radial(0.0, 0.0)] {
+    let slow = {
+        let law = Polynomial::cubic(0.0, 1e3, 0.3 * c, 0.5 * c, 0.0, 0.0).expect("valid");
+        GraphCurve::planar(law, affine(s / c, 0.0), UnitQuaternion::identity()).expect("valid")
+    };
+    for path in [radial(0.2, 0.1), radial(0.0, 0.0), slow] {
         let e = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
             .plan()
             .expect_err("a singular end");
@@ -422,19 +427,80 @@ fn a_late_start_changes_nothing() {
     );
 }
 
-/// A path of 1e-6 s at t = 1e9 s (8 ulps): its stencil step is below the time's rounding; refused
-/// with advice instead of dividing by zero (the earlier stages take it).
+/// A path of 1e-6 s at t = 1e9 s (8 ulps): the finest step the time carries makes the
+/// samples span most of the path; refused with advice instead of differentiating noise.
+/// A 1 ms path at t = 1.7e9 s (4,000 ulps) plans with the end states it gets at t = 0.
 #[test]
 fn a_path_too_short_for_its_time_is_refused() {
     let arm = Planar2R::new(L, L).expect("valid");
-    let x = Polynomial::cubic(1e9, 1e9 + 1e-6, 0.35, 0.3, 0.0, 0.0).expect("valid law");
-    let path = GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid");
-    match Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES).plan() {
-        Err(PipelineError::EndState {
-            reason: EndStateFailure::StepTooSmall { time },
-            ..
-        }) => assert_eq!(time, 1e9),
-        // The earlier stages may refuse it first; never a plan with NaN end states.
-        other => panic!("{:?}", other.map(|p| p.end_states)),
+    let line = |t0: f64, duration: f64| {
+        let x = Polynomial::cubic(
+            t0,
+            t0 + duration,
+            0.35,
+            0.0,
+            -0.6 / duration,
+            -0.2 / duration,
+        )
+        .expect("valid law");
+        GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid")
+    };
+    let e = Pipeline::new(&arm, Elbow::Down, &line(1e9, 1e-6), EXAMPLE_363_TOLERANCES)
+        .plan()
+        .expect_err("too short for its time");
+    assert!(
+        matches!(e, PipelineError::TooShort { time, .. } if time == 1e9),
+        "{e}"
+    );
+    // The same duration at both times: 1 ms as t = 1.7e9 s can carry it (4,194 ulps).
+    let duration = (1.7e9 + 1e-3) - 1.7e9;
+    let late = Pipeline::new(
+        &arm,
+        Elbow::Down,
+        &line(1.7e9, duration),
+        EXAMPLE_363_TOLERANCES,
+    )
+    .plan()
+    .expect("4,000 ulps are enough");
+    let early = Pipeline::new(
+        &arm,
+        Elbow::Down,
+        &line(0.0, duration),
+        EXAMPLE_363_TOLERANCES,
+    )
+    .plan()
+    .expect("plans");
+    for (a, b) in early.end_states.iter().zip(&late.end_states) {
+        for (x, y) in [(a.0, b.0), (a.1, b.1)] {
+            close(y.velocity * 1e-3, x.velocity * 1e-3, 1e-6);
+            close(y.acceleration * 1e-6, x.acceleration * 1e-6, 1e-4);
+        }
+    }
+}
+
+/// Fast and slow paths at rest at their ends (zero end acceleration: quintic and cycloid
+/// laws, 10 ms to 1,000 s) plan with the path's end states: the smoothness check is made in
+/// the path's own time scale, so rounding on a short path is not taken for a corner.
+#[test]
+fn smooth_rest_ends_plan_at_any_time_scale() {
+    let arm = Planar2R::new(L, L).expect("valid");
+    for duration in [1e-2, 3e-2, 0.1, 1.0, 1e3] {
+        let quintic =
+            Polynomial::quintic(0.0, duration, 0.35, 0.0, 0.0, 0.0, 0.0, 0.0).expect("valid law");
+        let path = GraphCurve::planar(quintic, affine(0.5, 0.1), UnitQuaternion::identity())
+            .expect("valid");
+        let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .plan()
+            .unwrap_or_else(|e| panic!("T = {duration}: {e}"));
+        for (start, end) in &plan.end_states {
+            // At rest, with zero acceleration: the estimates are rounding, in the path's scale.
+            for e in [start, end] {
+                assert!(e.velocity.abs() * duration < 1e-9, "T = {duration}: {e:?}");
+                assert!(
+                    e.acceleration.abs() * duration * duration < 1e-5,
+                    "T = {duration}: {e:?}"
+                );
+            }
+        }
     }
 }

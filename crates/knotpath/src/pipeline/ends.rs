@@ -17,9 +17,16 @@ use super::PipelineError;
 pub const END_STATE_STEP: f64 = 1e-4;
 
 /// How far the stencils at h and at 2h may disagree before the path's joint motion at an end
-/// is refused as not smooth (a singularity or a corner there): relative to 1 + the estimate,
-/// so in rad/s and rad/s² near zero. A smooth path's estimates agree to about 1e-9.
+/// is refused as not smooth (a singularity or a corner there). The estimates are compared in
+/// the path's own time scale T (its duration): |v − v₂|·T and |a − a₂|·T² against this times
+/// 1 + |q| + |v|·T (or |a|·T²), so the test means the same on a 1 ms path and a 1 h one, and
+/// the rounding noise (about 27ε|q|/h² · T² = 6e-7 |q|) stays far below it; a singular end
+/// disagrees by O(1).
 pub const END_STATE_AGREEMENT: f64 = 1e-4;
+
+/// The most of the path's duration the nine samples may span when the time's rounding forces
+/// a step above [`END_STATE_STEP`]: beyond it the path is too short for its time.
+pub const END_STATE_MAX_SPAN: f64 = 0.01;
 
 /// What each joint's spline does at the ends of the path.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -86,10 +93,10 @@ impl EndStates {
                 given: states.len(),
             }),
             (Self::Path, [first, .., last]) => {
-                let step = END_STATE_STEP * (last.time - first.time);
-                let at = |knot, end, step| differentiate(arm, configuration, path, knot, end, step);
-                let start = at(first, PathEnd::Start, step)?;
-                let end = at(last, PathEnd::End, -step)?;
+                let duration = last.time - first.time;
+                let at = |knot, end| differentiate(arm, configuration, path, knot, end, duration);
+                let start = at(first, PathEnd::Start)?;
+                let end = at(last, PathEnd::End)?;
                 Ok(start.into_iter().zip(end).collect())
             }
             // The Cartesian stage always gives two knots or more.
@@ -99,31 +106,22 @@ impl EndStates {
 }
 
 /// The joint velocity and acceleration at `knot`'s time, by the stencils on samples at
-/// `step` intervals (forward at the start, backward at the end), checked against the
-/// stencils at twice the step.
+/// steps of [`END_STATE_STEP`] × `duration` (forward at the start, backward at the end),
+/// checked against the stencils at twice the step.
 fn differentiate<A, P>(
     arm: &A,
     configuration: A::Configuration,
     path: &P,
     knot: &Knot<A::Joints>,
     end: PathEnd,
-    step: f64,
+    duration: f64,
 ) -> Result<Vec<EndState>, PipelineError>
 where
     A: Arm,
     A::Target: TaskTarget,
     P: CartesianPath + ?Sized,
 {
-    // A step the knot's time can carry exactly, so that the sample offsets are k·step however
-    // late the path starts.
-    let step = (knot.time + step) - knot.time;
-    if step == 0.0 || !step.is_finite() {
-        return Err(PipelineError::EndState {
-            end,
-            joint: 0,
-            reason: EndStateFailure::StepTooSmall { time: knot.time },
-        });
-    }
+    let step = exact_step(knot.time, END_STATE_STEP * duration, end, duration)?;
     let mut samples = [knot.joints; 9];
     for k in 1..samples.len() {
         let near = samples[k - 1];
@@ -153,8 +151,12 @@ where
             };
             let (v, a) = stencil(1, step);
             let (v2, a2) = stencil(2, 2.0 * step);
-            let agree = |x: f64, y: f64| (x - y).abs() <= END_STATE_AGREEMENT * (1.0 + x.abs());
-            if !(agree(v, v2) && agree(a, a2)) {
+            // In the path's time scale: velocity × T and acceleration × T² are angles.
+            let q = knot.joints.as_ref()[j].abs();
+            let agree = |x: f64, y: f64, scale: f64| {
+                (x - y).abs() * scale <= END_STATE_AGREEMENT * (1.0 + q + x.abs() * scale)
+            };
+            if !(agree(v, v2, duration) && agree(a, a2, duration * duration)) {
                 return Err(PipelineError::EndState {
                     end,
                     joint: j,
@@ -185,12 +187,6 @@ pub enum EndStateFailure {
         /// The later sample's time, s.
         time: f64,
     },
-    /// The path is too short for its time: a step of [`END_STATE_STEP`] of its duration is
-    /// lost in rounding at the end's time.
-    StepTooSmall {
-        /// The end's time, s.
-        time: f64,
-    },
     /// The stencils at h and at 2h disagree by more than [`END_STATE_AGREEMENT`]: the joint
     /// motion is not smooth there (a singularity, a corner, or an end that is not C² in
     /// joint space).
@@ -209,10 +205,6 @@ impl std::fmt::Display for EndStateFailure {
                 f,
                 "it jumps from {from} rad to {to} rad at {time} s (a joint limit crossed)"
             ),
-            Self::StepTooSmall { time } => write!(
-                f,
-                "the path is too short to differentiate at {time} s (its duration is lost in rounding there); give the end states instead"
-            ),
             Self::NotSmooth {
                 velocity,
                 acceleration,
@@ -223,6 +215,35 @@ impl std::fmt::Display for EndStateFailure {
             ),
         }
     }
+}
+
+/// A step near `nominal` (signed: forward from the start, backward from the end) that the
+/// end's time `t` carries exactly, so that the sample offsets are k·step however late the
+/// path starts: the nominal step rounded at t, doubled while the rounding loses it.
+///
+/// # Errors
+/// [`PipelineError::TooShort`] when the nine samples would span more than
+/// [`END_STATE_MAX_SPAN`] of the duration.
+fn exact_step(t: f64, nominal: f64, end: PathEnd, duration: f64) -> Result<f64, PipelineError> {
+    let signed = match end {
+        PathEnd::Start => nominal,
+        PathEnd::End => -nominal,
+    };
+    let mut step = (t + signed) - t;
+    let mut doublings = 0;
+    while step == 0.0 && doublings < 1100 {
+        doublings += 1;
+        let wider = signed * 2f64.powi(doublings);
+        step = (t + wider) - t;
+    }
+    if !step.is_finite() || step == 0.0 || 8.0 * step.abs() > END_STATE_MAX_SPAN * duration {
+        return Err(PipelineError::TooShort {
+            end,
+            time: t,
+            duration,
+        });
+    }
+    Ok(step)
 }
 
 #[cfg(test)]

@@ -37,6 +37,20 @@ pub enum PipelineError {
         /// What went wrong.
         reason: super::EndStateFailure,
     },
+    /// `EndStates::Path` on a path too short for its time: the stencils' samples, at the
+    /// finest step the end's time can carry, would span more than `END_STATE_MAX_SPAN` of
+    /// the duration.
+    #[error(
+        "the path ({duration} s) is too short to differentiate at its {end} ({time} s): its time cannot carry the steps; give the end states instead"
+    )]
+    TooShort {
+        /// Which end.
+        end: super::PathEnd,
+        /// The end's time, s.
+        time: f64,
+        /// The path's duration, s.
+        duration: f64,
+    },
     /// A count outside its range (dense samples of the spline check).
     #[error("{name} must be {requirement}, got {value}")]
     OutOfRange {

@@ -38,7 +38,9 @@ mod error;
 mod report;
 mod spline;
 
-pub use ends::{END_STATE_AGREEMENT, END_STATE_STEP, EndStateFailure, EndStates, PathEnd};
+pub use ends::{
+    END_STATE_AGREEMENT, END_STATE_MAX_SPAN, END_STATE_STEP, EndStateFailure, EndStates, PathEnd,
+};
 pub use error::PipelineError;
 pub use report::{JointSummary, PipelinePlan, PipelineReport};
 pub use spline::{JointSpline, SplineChoice};
