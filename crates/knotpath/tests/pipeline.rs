@@ -416,14 +416,16 @@ fn a_late_start_changes_nothing() {
     let (early, late) = (at(0.0), at(1.7e9));
     for (a, b) in early.end_states.iter().zip(&late.end_states) {
         for (x, y) in [(a.0, b.0), (a.1, b.1)] {
-            close(y.velocity, x.velocity, 1e-6);
-            close(y.acceleration, x.acceleration, 1e-3);
+            // The steps differ by the time's rounding (up to 6e-4 of h): rounding-level changes
+            // (measured 2.5e-11 and 3.8e-7).
+            close(y.velocity, x.velocity, 1e-10);
+            close(y.acceleration, x.acceleration, 1e-6);
         }
     }
     close(
         late.report.spline_deviation.position,
         early.report.spline_deviation.position,
-        1e-3,
+        1e-5,
     );
 }
 
@@ -472,8 +474,10 @@ fn a_path_too_short_for_its_time_is_refused() {
     .expect("plans");
     for (a, b) in early.end_states.iter().zip(&late.end_states) {
         for (x, y) in [(a.0, b.0), (a.1, b.1)] {
-            close(y.velocity * 1e-3, x.velocity * 1e-3, 1e-6);
-            close(y.acceleration * 1e-6, x.acceleration * 1e-6, 1e-4);
+            // In the path's scale (v·T, a·T²); the late step is 2.4 times the early one, so
+            // the stencils' rounding differs (measured 6e-10 and 1.1e-5).
+            close(y.velocity * 1e-3, x.velocity * 1e-3, 1e-8);
+            close(y.acceleration * 1e-6, x.acceleration * 1e-6, 1e-5);
         }
     }
 }
