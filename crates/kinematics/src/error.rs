@@ -55,9 +55,9 @@ pub enum KinematicsError {
 
     /// The solution (or the joint vector given) violates a joint limit, and no multiple of 2π
     /// brings it inside.
-    #[error("joint {joint} = {value} rad is outside its limits [{lower}, {upper}] rad")]
+    #[error("joint {} = {value} rad is outside its limits [{lower}, {upper}] rad", joint + 1)]
     OutOfLimits {
-        /// Joint index, from 0.
+        /// Joint index, from 0 (the message counts joints from 1, as the documents do).
         joint: usize,
         /// The angle, in radians.
         value: f64,

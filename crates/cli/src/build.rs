@@ -1,0 +1,878 @@
+//! From a parsed [`Job`] to a [`Request`] of the library's own objects, every value checked
+//! and every refusal naming the job field it is about.
+
+use std::fmt;
+
+use knotpath::avoidance::{
+    self, MAX_DURATION, MIN_DURATION, MIN_SAMPLES, Mode, ModeChoice, Obstacle,
+};
+use knotpath::cartesian::{
+    CartesianPath, CornerPath, LinePath, MAX_KNOTS, Settings, THESIS_CYCLOID_SCALE,
+    THESIS_END_TIME, THESIS_START_TIME, THESIS_TOLERANCES, ThesisCycloid, Tolerances,
+};
+use knotpath::kinematics::{
+    Arm, Elbow, Facing, Planar2R, Puma560, Puma560Configuration, Puma560Dh, Puma560DhDimensions,
+    Puma560Dimensions, Shoulder, Sir1, Sir1Configuration, Wrist,
+};
+use knotpath::pipeline::{EndStates, SplineChoice};
+use knotpath::profiles::Profile;
+use knotpath::splines::ViaPointTrajectory;
+use knotpath::tracking::{StepperMotor, TrackingSettings, thesis_motors};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
+
+use crate::job::{
+    ArmSpec, AvoidModeSpec, AvoidSpec, CornersSpec, ElbowSpec, EndsSpec, FacingSpec, Job,
+    JointsSpec, LawKind, LawSpec, LineSpec, MotorPresetSpec, ObstacleSpec, PathSpec, PoseSpec,
+    PumaConfigurationSpec, ShoulderSpec, SplineMethodSpec, ThesisCycloidSpec, ToleranceSpec,
+    TrackingSpec, WristSpec,
+};
+use crate::law::{Law, Stops};
+
+/// The output rate when a job names none, Hz.
+pub const DEFAULT_RATE: f64 = 100.0;
+
+/// The most trajectory samples a job may export (rate × duration).
+pub const MAX_SAMPLES: usize = 10_000_000;
+
+/// Default orientation tolerance, rad, when `[tolerances]` gives only a position.
+pub const DEFAULT_ORIENTATION_TOLERANCE: f64 = THESIS_TOLERANCES.orientation;
+
+/// A job value that is refused, with the field it is about.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FieldError {
+    /// The field, as a dotted path (`tolerances.position`).
+    pub field: String,
+    /// What is wrong, with the value.
+    pub message: String,
+}
+
+impl FieldError {
+    /// An error about `field`.
+    pub fn new(field: impl Into<String>, message: impl fmt::Display) -> Self {
+        Self {
+            field: field.into(),
+            message: message.to_string(),
+        }
+    }
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "invalid field `{}`: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for FieldError {}
+
+/// The arm, built, in its configuration.
+#[derive(Debug, Clone)]
+pub enum BuiltArm {
+    /// Planar 2R.
+    Planar2R(Planar2R, Elbow),
+    /// PUMA 560, the thesis's model.
+    Puma560(Puma560, Puma560Configuration),
+    /// PUMA 560, classic DH.
+    Puma560Dh(Puma560Dh, Puma560Configuration),
+    /// SIR-1.
+    Sir1(Sir1, Sir1Configuration),
+}
+
+impl BuiltArm {
+    /// Number of joints.
+    #[must_use]
+    pub fn joints(&self) -> usize {
+        match self {
+            Self::Planar2R(..) => Planar2R::JOINTS,
+            Self::Puma560(..) => Puma560::JOINTS,
+            Self::Puma560Dh(..) => Puma560Dh::JOINTS,
+            Self::Sir1(..) => Sir1::JOINTS,
+        }
+    }
+
+    /// The model's name in a job.
+    #[must_use]
+    pub fn model(&self) -> &'static str {
+        match self {
+            Self::Planar2R(..) => "planar-2r",
+            Self::Puma560(..) => "puma560",
+            Self::Puma560Dh(..) => "puma560-dh",
+            Self::Sir1(..) => "sir1",
+        }
+    }
+}
+
+/// A Cartesian path and how to approximate it.
+pub struct CartesianRequest {
+    /// The path.
+    pub path: Box<dyn CartesianPath>,
+    /// The knot tolerances.
+    pub tolerances: Tolerances,
+    /// The Cartesian stage's settings.
+    pub settings: Settings,
+    /// The spline method.
+    pub spline: SplineChoice,
+    /// The end states.
+    pub ends: EndStates,
+}
+
+/// Joint waypoints and the trajectory through them.
+pub struct JointsRequest {
+    /// The waypoints' times, s.
+    pub times: Vec<f64>,
+    /// The waypoints, rad.
+    pub waypoints: Vec<Vec<f64>>,
+    /// The law joining them.
+    pub law: LawKind,
+    /// One profile per joint.
+    pub profiles: Vec<Box<dyn Profile>>,
+}
+
+/// A SIR-1 move around an obstacle.
+#[derive(Debug, Clone)]
+pub struct AvoidRequest {
+    /// The start tip point, m.
+    pub start: Point3<f64>,
+    /// The goal tip point, m.
+    pub goal: Point3<f64>,
+    /// The obstacle.
+    pub obstacle: Obstacle,
+    /// The planner's settings.
+    pub settings: avoidance::Settings,
+}
+
+/// What the job asks for.
+pub enum Motion {
+    /// A Cartesian path through the pipeline.
+    Cartesian(CartesianRequest),
+    /// Joint waypoints.
+    Joints(JointsRequest),
+    /// Obstacle avoidance (SIR-1).
+    Avoid(AvoidRequest),
+}
+
+impl Motion {
+    /// The motion's interval, s.
+    #[must_use]
+    pub fn interval(&self) -> (f64, f64) {
+        match self {
+            Self::Cartesian(c) => (c.path.start_time(), c.path.end_time()),
+            Self::Joints(j) => (
+                j.times.first().copied().unwrap_or(0.0),
+                j.times.last().copied().unwrap_or(0.0),
+            ),
+            Self::Avoid(a) => (0.0, a.settings.duration),
+        }
+    }
+}
+
+/// A job, checked and built.
+pub struct Request {
+    /// The job's name.
+    pub name: String,
+    /// Its description.
+    pub description: Option<String>,
+    /// The arm.
+    pub arm: BuiltArm,
+    /// The path kind as the job names it.
+    pub path_kind: &'static str,
+    /// What to plan.
+    pub motion: Motion,
+    /// Motors and how to track.
+    pub tracking: Option<(Vec<StepperMotor>, TrackingSettings)>,
+    /// Samples per second of the export.
+    pub rate: f64,
+    /// The joints' names.
+    pub joint_names: Vec<String>,
+}
+
+/// Checks a job and builds its objects. `default_name` names a job without a `name`.
+///
+/// # Errors
+/// The first refused value, named by its field.
+pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
+    let name = match &job.name {
+        Some(name) => check_name("name", name)?,
+        None => default_name.to_owned(),
+    };
+    let arm = build_arm(&job.arm)?;
+    let joints = arm.joints();
+    let (path_kind, motion) = match &job.path {
+        PathSpec::Line(line) => (
+            "line",
+            Motion::Cartesian(cartesian(job, build_line(line)?)?),
+        ),
+        PathSpec::Corners(corners) => (
+            "corners",
+            Motion::Cartesian(cartesian(job, build_corners(corners)?)?),
+        ),
+        PathSpec::ThesisCycloid(cycloid) => (
+            "thesis-cycloid",
+            Motion::Cartesian(cartesian(job, build_cycloid(cycloid)?)?),
+        ),
+        PathSpec::Joints(spec) => {
+            not_for(job, "joints")?;
+            ("joints", Motion::Joints(build_joints(spec, &arm)?))
+        }
+        PathSpec::Avoid(spec) => {
+            not_for(job, "avoid")?;
+            (
+                "avoid",
+                Motion::Avoid(build_avoid(spec, job.obstacle.as_ref(), &arm)?),
+            )
+        }
+    };
+    if job.obstacle.is_some() && !matches!(motion, Motion::Avoid(_)) {
+        return Err(FieldError::new(
+            "obstacle",
+            format!("only an `avoid` path plans around an obstacle (path.kind = {path_kind})"),
+        ));
+    }
+    let tracking = job
+        .tracking
+        .as_ref()
+        .map(|t| build_tracking(t, &arm))
+        .transpose()?;
+    let rate = match job.output.rate {
+        Some(rate) => positive("output.rate", rate)?,
+        None => DEFAULT_RATE,
+    };
+    let (t0, tf) = motion.interval();
+    let samples = crate::export::sample_count(t0, tf, rate);
+    if samples > MAX_SAMPLES {
+        return Err(FieldError::new(
+            "output.rate",
+            format!(
+                "{rate} Hz over [{t0}, {tf}] s gives {samples} samples, more than {MAX_SAMPLES}"
+            ),
+        ));
+    }
+    let joint_names = match &job.output.joint_names {
+        Some(names) => check_joint_names(names, joints)?,
+        None => (1..=joints).map(|j| format!("joint{j}")).collect(),
+    };
+    Ok(Request {
+        name,
+        description: job.description.clone(),
+        arm,
+        path_kind,
+        motion,
+        tracking,
+        rate,
+        joint_names,
+    })
+}
+
+/// A name used as a directory: letters, digits, `-`, `_` and `.`, not starting with `.`.
+fn check_name(field: &str, name: &str) -> Result<String, FieldError> {
+    let fine = !name.is_empty()
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+    if fine {
+        Ok(name.to_owned())
+    } else {
+        Err(FieldError::new(
+            field,
+            format!(
+                "{name:?} is not a usable name: letters, digits, '-', '_' and '.' only, not starting with '.'"
+            ),
+        ))
+    }
+}
+
+fn check_joint_names(names: &[String], joints: usize) -> Result<Vec<String>, FieldError> {
+    let field = "output.joint_names";
+    if names.len() != joints {
+        return Err(FieldError::new(
+            field,
+            format!("{} names given, the arm has {joints} joints", names.len()),
+        ));
+    }
+    for (i, name) in names.iter().enumerate() {
+        let fine = !name.is_empty()
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '/'));
+        if !fine {
+            return Err(FieldError::new(
+                format!("{field}[{i}]"),
+                format!("{name:?}: a joint name holds letters, digits, '-', '_', '.' and '/' only"),
+            ));
+        }
+        if names[..i].contains(name) {
+            return Err(FieldError::new(
+                format!("{field}[{i}]"),
+                format!("{name:?} is named twice"),
+            ));
+        }
+    }
+    Ok(names.to_vec())
+}
+
+/// A finite number.
+fn finite(field: &str, value: f64) -> Result<f64, FieldError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+/// A finite number above zero.
+fn positive(field: &str, value: f64) -> Result<f64, FieldError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be a finite number above 0, got {value}"),
+        ))
+    }
+}
+
+fn elbow(spec: ElbowSpec) -> Elbow {
+    match spec {
+        ElbowSpec::Up => Elbow::Up,
+        ElbowSpec::Down => Elbow::Down,
+    }
+}
+
+fn build_arm(spec: &ArmSpec) -> Result<BuiltArm, FieldError> {
+    match spec {
+        ArmSpec::Planar2R(s) => {
+            let arm = Planar2R::new(s.lengths[0], s.lengths[1])
+                .map_err(|e| FieldError::new("arm.lengths", e))?;
+            Ok(BuiltArm::Planar2R(arm, elbow(s.elbow)))
+        }
+        ArmSpec::Puma560(s) => {
+            let arm = match s.dimensions {
+                None => Puma560::standard(),
+                Some(d) => Puma560::new(Puma560Dimensions {
+                    l0: d.l0,
+                    l1: d.l1,
+                    l2: d.l2,
+                    l3: d.l3,
+                    l4: d.l4,
+                    d1: d.d1,
+                    d2: d.d2,
+                })
+                .map_err(|e| FieldError::new("arm.dimensions", e))?,
+            };
+            let arm = if s.one_turn_limits {
+                arm.with_one_turn_limits()
+            } else {
+                arm
+            };
+            Ok(BuiltArm::Puma560(
+                arm,
+                puma_configuration(&s.configuration)?,
+            ))
+        }
+        ArmSpec::Puma560Dh(s) => {
+            let dimensions = match s.dimensions {
+                None => Puma560DhDimensions::CLASSIC,
+                Some(d) => Puma560DhDimensions {
+                    d1: d.d1,
+                    a2: d.a2,
+                    d3: d.d3,
+                    a3: d.a3,
+                    d4: d.d4,
+                    d6: d.d6,
+                },
+            };
+            let arm =
+                Puma560Dh::new(dimensions).map_err(|e| FieldError::new("arm.dimensions", e))?;
+            Ok(BuiltArm::Puma560Dh(
+                arm,
+                puma_configuration(&s.configuration)?,
+            ))
+        }
+        ArmSpec::Sir1(s) => {
+            let arm = Sir1::new(s.d1, s.a2, s.a3).map_err(|e| FieldError::new("arm", e))?;
+            let configuration = s
+                .configuration
+                .map_or_else(Sir1Configuration::default, |c| {
+                    Sir1Configuration::new(
+                        match c.facing {
+                            FacingSpec::Front => Facing::Front,
+                            FacingSpec::Back => Facing::Back,
+                        },
+                        elbow(c.elbow),
+                    )
+                });
+            Ok(BuiltArm::Sir1(arm, configuration))
+        }
+    }
+}
+
+fn puma_configuration(spec: &PumaConfigurationSpec) -> Result<Puma560Configuration, FieldError> {
+    let field = "arm.configuration";
+    match spec.k {
+        Some([k1, k2, k3]) => {
+            if spec.shoulder.is_some() || spec.elbow.is_some() || spec.wrist.is_some() {
+                return Err(FieldError::new(
+                    field,
+                    "give either k = [k1, k2, k3] or the names shoulder, elbow, wrist, not both",
+                ));
+            }
+            Puma560Configuration::from_k(k1, k2, k3)
+                .map_err(|e| FieldError::new(format!("{field}.k"), e))
+        }
+        None => {
+            let default = Puma560Configuration::default();
+            Ok(Puma560Configuration::new(
+                spec.shoulder.map_or(default.shoulder, |s| match s {
+                    ShoulderSpec::Left => Shoulder::Left,
+                    ShoulderSpec::Right => Shoulder::Right,
+                }),
+                spec.elbow.map_or(default.elbow, elbow),
+                spec.wrist.map_or(default.wrist, |w| match w {
+                    WristSpec::NoFlip => Wrist::NoFlip,
+                    WristSpec::Flip => Wrist::Flip,
+                }),
+            ))
+        }
+    }
+}
+
+fn rotation(field: &str, rpy: Option<[f64; 3]>) -> Result<UnitQuaternion<f64>, FieldError> {
+    let [r, p, y] = rpy.unwrap_or([0.0; 3]);
+    for (i, v) in [r, p, y].into_iter().enumerate() {
+        finite(&format!("{field}[{i}]"), v)?;
+    }
+    Ok(UnitQuaternion::from_euler_angles(r, p, y))
+}
+
+fn pose(field: &str, spec: &PoseSpec) -> Result<Isometry3<f64>, FieldError> {
+    for (i, &v) in spec.position.iter().enumerate() {
+        finite(&format!("{field}.position[{i}]"), v)?;
+    }
+    let [x, y, z] = spec.position;
+    Ok(Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        rotation(&format!("{field}.rpy"), spec.rpy)?,
+    ))
+}
+
+/// The blend of a trapezoidal law (required) or nothing (refused for the other laws).
+fn blend(field: &str, law: &LawSpec) -> Result<f64, FieldError> {
+    match (law.kind, law.blend) {
+        (LawKind::Trapezoidal, Some(b)) if b > 0.0 && b <= 0.5 => Ok(b),
+        (LawKind::Trapezoidal, Some(b)) => Err(FieldError::new(
+            format!("{field}.blend"),
+            format!("must be a fraction of the duration in (0, 0.5], got {b}"),
+        )),
+        (LawKind::Trapezoidal, None) => Err(FieldError::new(
+            format!("{field}.blend"),
+            "missing: a trapezoidal law needs its blend, a fraction of the duration in (0, 0.5]",
+        )),
+        (_, Some(_)) => Err(FieldError::new(
+            format!("{field}.blend"),
+            "only a trapezoidal law has a blend",
+        )),
+        (_, None) => Ok(0.0),
+    }
+}
+
+fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
+    let field = "path.law";
+    let law = &spec.law;
+    let duration = match law.duration {
+        Some(d) => positive(&format!("{field}.duration"), d)?,
+        None => {
+            return Err(FieldError::new(
+                format!("{field}.duration"),
+                "missing: a line's time law needs its duration, s",
+            ));
+        }
+    };
+    let t0 = finite(
+        &format!("{field}.start_time"),
+        law.start_time.unwrap_or(0.0),
+    )?;
+    let blend = blend(field, law)?;
+    let profile = Law::rest_to_rest(law.kind, (t0, t0 + duration), (0.0, 1.0), blend)
+        .map_err(|e| FieldError::new(field, e))?
+        .ok_or_else(|| {
+            FieldError::new(
+                format!("{field}.kind"),
+                "via-cubic joins joint waypoints; a line takes cubic, quintic, harmonic, cycloid or trapezoidal",
+            )
+        })?;
+    let path = LinePath::new(
+        pose("path.start", &spec.start)?,
+        pose("path.end", &spec.end)?,
+        profile,
+    )
+    .map_err(|e| FieldError::new("path", e))?;
+    Ok(Box::new(path))
+}
+
+fn build_corners(spec: &CornersSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
+    let points: Vec<_> = spec.points.iter().map(|&p| Point3::from(p)).collect();
+    let path = CornerPath::new(
+        &points,
+        &spec.times,
+        spec.half_width,
+        rotation("path.rpy", spec.rpy)?,
+    )
+    .map_err(|e| FieldError::new("path", e))?;
+    Ok(Box::new(path))
+}
+
+fn build_cycloid(spec: &ThesisCycloidSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
+    let path = ThesisCycloid::with_scale(
+        spec.scale.unwrap_or(THESIS_CYCLOID_SCALE),
+        spec.start_time.unwrap_or(THESIS_START_TIME),
+        spec.end_time.unwrap_or(THESIS_END_TIME),
+    )
+    .map_err(|e| FieldError::new("path", e))?;
+    Ok(Box::new(path))
+}
+
+/// Refuses the Cartesian stage's tables on a path kind that has no Cartesian stage.
+fn not_for(job: &Job, kind: &str) -> Result<(), FieldError> {
+    for (field, given) in [
+        ("tolerances", job.tolerances.is_some()),
+        ("spline", job.spline.is_some()),
+    ] {
+        if given {
+            return Err(FieldError::new(
+                field,
+                format!("a `{kind}` path has no Cartesian stage: remove [{field}]"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn cartesian(job: &Job, path: Box<dyn CartesianPath>) -> Result<CartesianRequest, FieldError> {
+    let Some(spec) = &job.tolerances else {
+        return Err(FieldError::new(
+            "tolerances",
+            "missing: a Cartesian path needs [tolerances] with at least `position` (m)",
+        ));
+    };
+    let (tolerances, settings) = tolerances(spec)?;
+    let spline = job.spline.unwrap_or(crate::job::SplineSpec {
+        method: None,
+        ends: None,
+    });
+    Ok(CartesianRequest {
+        path,
+        tolerances,
+        settings,
+        spline: match spline.method.unwrap_or(SplineMethodSpec::Procedure1) {
+            SplineMethodSpec::Procedure1 => SplineChoice::Procedure1,
+            SplineMethodSpec::Procedure2 => SplineChoice::Procedure2,
+            SplineMethodSpec::Reference => SplineChoice::Reference,
+        },
+        ends: match spline.ends.unwrap_or(EndsSpec::Path) {
+            EndsSpec::Path => EndStates::Path,
+            EndsSpec::Rest => EndStates::Rest,
+        },
+    })
+}
+
+fn tolerances(spec: &ToleranceSpec) -> Result<(Tolerances, Settings), FieldError> {
+    let tolerances = Tolerances {
+        position: positive("tolerances.position", spec.position)?,
+        orientation: positive(
+            "tolerances.orientation",
+            spec.orientation.unwrap_or(DEFAULT_ORIENTATION_TOLERANCE),
+        )?,
+        curvature: positive(
+            "tolerances.curvature",
+            spec.curvature.unwrap_or(THESIS_TOLERANCES.curvature),
+        )?,
+        polygon_area: positive(
+            "tolerances.polygon_area",
+            spec.polygon_area.unwrap_or(THESIS_TOLERANCES.polygon_area),
+        )?,
+        angle: positive(
+            "tolerances.angle",
+            spec.angle.unwrap_or(THESIS_TOLERANCES.angle),
+        )?,
+    };
+    if tolerances.polygon_area >= 1.0 {
+        return Err(FieldError::new(
+            "tolerances.polygon_area",
+            format!("must be below 1, got {}", tolerances.polygon_area),
+        ));
+    }
+    let mut settings = Settings::default();
+    if let Some(max) = spec.max_knots {
+        if !(2..=MAX_KNOTS).contains(&max) {
+            return Err(FieldError::new(
+                "tolerances.max_knots",
+                format!("must be from 2 to {MAX_KNOTS}, got {max}"),
+            ));
+        }
+        settings.max_knots = max;
+    }
+    tolerances
+        .check()
+        .map_err(|e| FieldError::new("tolerances", e))?;
+    settings
+        .check()
+        .map_err(|e| FieldError::new("tolerances", e))?;
+    Ok((tolerances, settings))
+}
+
+fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRequest, FieldError> {
+    let joints = arm.joints();
+    let law = &spec.law;
+    for (name, given) in [
+        ("duration", law.duration.is_some()),
+        ("start_time", law.start_time.is_some()),
+    ] {
+        if given {
+            return Err(FieldError::new(
+                format!("path.law.{name}"),
+                "joint waypoints take their times from `path.times`",
+            ));
+        }
+    }
+    let blend = blend("path.law", law)?;
+    if spec.times.len() < 2 {
+        return Err(FieldError::new(
+            "path.times",
+            format!("needs at least 2 times, got {}", spec.times.len()),
+        ));
+    }
+    if spec.waypoints.len() != spec.times.len() {
+        return Err(FieldError::new(
+            "path.waypoints",
+            format!(
+                "{} waypoints for {} times: one waypoint per time",
+                spec.waypoints.len(),
+                spec.times.len()
+            ),
+        ));
+    }
+    for (i, &t) in spec.times.iter().enumerate() {
+        finite(&format!("path.times[{i}]"), t)?;
+        if i > 0 && t <= spec.times[i - 1] {
+            return Err(FieldError::new(
+                format!("path.times[{i}]"),
+                format!("times must increase: {t} after {}", spec.times[i - 1]),
+            ));
+        }
+    }
+    for (i, waypoint) in spec.waypoints.iter().enumerate() {
+        let field = format!("path.waypoints[{i}]");
+        if waypoint.len() != joints {
+            return Err(FieldError::new(
+                field,
+                format!(
+                    "{} angles given, the arm has {joints} joints",
+                    waypoint.len()
+                ),
+            ));
+        }
+        for (j, &q) in waypoint.iter().enumerate() {
+            finite(&format!("{field}[{j}]"), q)?;
+        }
+        check_limits(arm, waypoint).map_err(|e| FieldError::new(field, e))?;
+    }
+    let profiles: Vec<Box<dyn Profile>> = if law.kind == LawKind::ViaCubic {
+        let trajectory = ViaPointTrajectory::with_heuristic(&spec.times, &spec.waypoints)
+            .map_err(|e| FieldError::new("path", e))?;
+        trajectory
+            .joints()
+            .iter()
+            .map(|s| Box::new(s.clone()) as Box<dyn Profile>)
+            .collect()
+    } else {
+        let mut profiles: Vec<Box<dyn Profile>> = Vec::with_capacity(joints);
+        for j in 0..joints {
+            let mut segments = Vec::with_capacity(spec.times.len() - 1);
+            for (i, w) in spec.times.windows(2).enumerate() {
+                let q = (spec.waypoints[i][j], spec.waypoints[i + 1][j]);
+                let segment = Law::rest_to_rest(law.kind, (w[0], w[1]), q, blend)
+                    .map_err(|e| FieldError::new("path.law", e))?
+                    .ok_or_else(|| FieldError::new("path.law.kind", "not a rest-to-rest law"))?;
+                segments.push(segment);
+            }
+            let stops = Stops::new(segments)
+                .ok_or_else(|| FieldError::new("path.times", "needs at least 2 times"))?;
+            profiles.push(Box::new(stops));
+        }
+        profiles
+    };
+    Ok(JointsRequest {
+        times: spec.times.clone(),
+        waypoints: spec.waypoints.clone(),
+        law: law.kind,
+        profiles,
+    })
+}
+
+/// Checks a waypoint against the arm's joint limits.
+fn check_limits(arm: &BuiltArm, q: &[f64]) -> Result<(), knotpath::kinematics::KinematicsError> {
+    fn check<A: Arm>(arm: &A, q: &[f64]) -> Result<(), knotpath::kinematics::KinematicsError> {
+        let mut joints = A::Joints::default();
+        joints.as_mut().copy_from_slice(q);
+        arm.check_joints(&joints)
+    }
+    match arm {
+        BuiltArm::Planar2R(a, _) => check(a, q),
+        BuiltArm::Puma560(a, _) => check(a, q),
+        BuiltArm::Puma560Dh(a, _) => check(a, q),
+        BuiltArm::Sir1(a, _) => check(a, q),
+    }
+}
+
+fn build_avoid(
+    spec: &AvoidSpec,
+    obstacle: Option<&ObstacleSpec>,
+    arm: &BuiltArm,
+) -> Result<AvoidRequest, FieldError> {
+    if !matches!(arm, BuiltArm::Sir1(..)) {
+        return Err(FieldError::new(
+            "path.kind",
+            format!(
+                "an `avoid` path plans for the SIR-1 arm only (arm.model = {})",
+                arm.model()
+            ),
+        ));
+    }
+    let Some(obstacle) = obstacle else {
+        return Err(FieldError::new(
+            "obstacle",
+            "missing: an `avoid` path needs [obstacle] (distance and radius, or centre and edge)",
+        ));
+    };
+    for (name, point) in [("start", spec.start), ("goal", spec.goal)] {
+        for (i, v) in point.into_iter().enumerate() {
+            finite(&format!("path.{name}[{i}]"), v)?;
+        }
+    }
+    let defaults = avoidance::Settings::default();
+    let duration = spec.duration.unwrap_or(defaults.duration);
+    if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
+        return Err(FieldError::new(
+            "path.duration",
+            format!("must be from {MIN_DURATION} to {MAX_DURATION} s, got {duration}"),
+        ));
+    }
+    let samples = spec.samples.unwrap_or(defaults.samples);
+    if samples < MIN_SAMPLES {
+        return Err(FieldError::new(
+            "path.samples",
+            format!("must be at least {MIN_SAMPLES}, got {samples}"),
+        ));
+    }
+    let margin = spec
+        .margin
+        .map(|m| {
+            if m.is_finite() && m >= 0.0 {
+                Ok(m)
+            } else {
+                Err(FieldError::new(
+                    "path.margin",
+                    format!("must be a finite number, 0 or more, got {m}"),
+                ))
+            }
+        })
+        .transpose()?;
+    let settings = avoidance::Settings {
+        mode: match spec.mode.unwrap_or(AvoidModeSpec::Auto) {
+            AvoidModeSpec::Auto => ModeChoice::Auto,
+            AvoidModeSpec::Around => ModeChoice::Only(Mode::Around),
+            AvoidModeSpec::Over => ModeChoice::Only(Mode::Over),
+        },
+        duration,
+        samples,
+        margin,
+        ..defaults
+    };
+    Ok(AvoidRequest {
+        start: Point3::from(spec.start),
+        goal: Point3::from(spec.goal),
+        obstacle: build_obstacle(obstacle)?,
+        settings,
+    })
+}
+
+fn build_obstacle(spec: &ObstacleSpec) -> Result<Obstacle, FieldError> {
+    match (spec.distance, spec.radius, spec.centre, spec.edge) {
+        (Some(d), Some(r), None, None) => {
+            Obstacle::paper(d, r).map_err(|e| FieldError::new("obstacle", e))
+        }
+        (None, None, Some(c), Some(e)) => {
+            let cube = avoidance::Cube::new(Point3::from(c), e)
+                .map_err(|e| FieldError::new("obstacle", e))?;
+            Ok(Obstacle::new(cube))
+        }
+        _ => Err(FieldError::new(
+            "obstacle",
+            "give `distance` and `radius` (the paper's placement) or `centre` and `edge` (the cube), not a mix",
+        )),
+    }
+}
+
+fn build_tracking(
+    spec: &TrackingSpec,
+    arm: &BuiltArm,
+) -> Result<(Vec<StepperMotor>, TrackingSettings), FieldError> {
+    let joints = arm.joints();
+    let motors = match (&spec.preset, &spec.motor) {
+        (Some(MotorPresetSpec::Thesis), None) => {
+            if joints != 6 {
+                return Err(FieldError::new(
+                    "tracking.preset",
+                    format!(
+                        "the thesis's motors drive the PUMA 560's six joints; the arm has {joints}"
+                    ),
+                ));
+            }
+            thesis_motors().to_vec()
+        }
+        (None, Some(list)) => {
+            if list.len() != joints {
+                return Err(FieldError::new(
+                    "tracking.motor",
+                    format!("{} motors given, the arm has {joints} joints", list.len()),
+                ));
+            }
+            list.iter()
+                .enumerate()
+                .map(|(i, m)| {
+                    StepperMotor::new(
+                        m.steps_per_revolution,
+                        m.max_speed,
+                        m.max_acceleration,
+                        m.max_pulse_rate,
+                        m.gear_ratio.unwrap_or(1.0),
+                    )
+                    .map_err(|e| FieldError::new(format!("tracking.motor[{i}]"), e))
+                })
+                .collect::<Result<_, _>>()?
+        }
+        _ => {
+            return Err(FieldError::new(
+                "tracking",
+                "give `preset = \"thesis\"` or one [[tracking.motor]] per joint, not both or neither",
+            ));
+        }
+    };
+    let mut settings = TrackingSettings::default();
+    if let Some(period) = spec.step_period {
+        settings.step_period = Some(positive("tracking.step_period", period)?);
+    }
+    if let Some(settle) = spec.settle_time {
+        if !(settle.is_finite() && settle >= 0.0) {
+            return Err(FieldError::new(
+                "tracking.settle_time",
+                format!("must be a finite number, 0 or more, got {settle}"),
+            ));
+        }
+        settings.settle_time = settle;
+    }
+    Ok((motors, settings))
+}

@@ -1,0 +1,469 @@
+//! The job file's data model: what a TOML job may say, field by field (docs/cli.md has the
+//! same in prose, with the shipped jobs as examples).
+//!
+//! Every table refuses fields it does not know, so a misspelt key is an error rather than a
+//! silently ignored default. Units are SI: metres, seconds, radians, hertz.
+
+use serde::Deserialize;
+
+/// A whole job: the arm, what it should do, and how to plan and export it.
+///
+/// `arm` and `path` are tables tagged by `model` and `kind`; [`parse_job`](crate::parse_job)
+/// reads the tag and then the variant's own fields, so that an error inside them keeps its
+/// field path and line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Job {
+    /// A short name, used for the default output directory (default: the file's stem).
+    pub name: Option<String>,
+    /// One line saying what the job is.
+    pub description: Option<String>,
+    /// The arm.
+    pub arm: ArmSpec,
+    /// The motion: a Cartesian path, joint waypoints or a point-to-point move around an
+    /// obstacle.
+    pub path: PathSpec,
+    /// The obstacle of an `avoid` path.
+    pub obstacle: Option<ObstacleSpec>,
+    /// The knot tolerances of a Cartesian path.
+    pub tolerances: Option<ToleranceSpec>,
+    /// How a Cartesian path's knots are joined.
+    pub spline: Option<SplineSpec>,
+    /// Stepper motors tracking the joints.
+    pub tracking: Option<TrackingSpec>,
+    /// The exported trajectory.
+    pub output: OutputSpec,
+}
+
+/// The job's tables other than `arm` and `path`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct JobRest {
+    pub(crate) name: Option<String>,
+    pub(crate) description: Option<String>,
+    pub(crate) obstacle: Option<ObstacleSpec>,
+    pub(crate) tolerances: Option<ToleranceSpec>,
+    pub(crate) spline: Option<SplineSpec>,
+    pub(crate) tracking: Option<TrackingSpec>,
+    #[serde(default)]
+    pub(crate) output: OutputSpec,
+}
+
+/// The arm and its dimensions and configuration, by `model`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArmSpec {
+    /// `model = "planar-2r"`: the planar two-link arm of the slides.
+    Planar2R(Planar2RSpec),
+    /// `model = "puma560"`: the PUMA 560 in the thesis's formulation (k1, k2, k3).
+    Puma560(Puma560Spec),
+    /// `model = "puma560-dh"`: the PUMA 560 as the classic Denavit–Hartenberg model.
+    Puma560Dh(Puma560DhSpec),
+    /// `model = "sir1"`: the SIR-1 three-joint arm of the avoidance paper.
+    Sir1(Sir1Spec),
+}
+
+/// The values of `arm.model`.
+pub const ARM_MODELS: [&str; 4] = ["planar-2r", "puma560", "puma560-dh", "sir1"];
+
+/// A planar 2R arm.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Planar2RSpec {
+    /// Link lengths l1, l2, m.
+    pub lengths: [f64; 2],
+    /// The elbow branch: "up" or "down".
+    pub elbow: ElbowSpec,
+}
+
+/// The thesis's PUMA 560.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Puma560Spec {
+    /// The thesis's link dimensions (default: the standard PUMA 560).
+    pub dimensions: Option<Puma560DimensionSpec>,
+    /// Every joint over one turn, [−π, π] (the thesis's case), instead of the data sheet's
+    /// limits.
+    #[serde(default)]
+    pub one_turn_limits: bool,
+    /// The arm configuration.
+    pub configuration: PumaConfigurationSpec,
+}
+
+/// The classic DH PUMA 560.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Puma560DhSpec {
+    /// The classic DH dimensions (default: the classic set).
+    pub dimensions: Option<Puma560DhDimensionSpec>,
+    /// The arm configuration.
+    pub configuration: PumaConfigurationSpec,
+}
+
+/// The SIR-1 arm.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sir1Spec {
+    /// Base height d1, m.
+    pub d1: f64,
+    /// Upper arm a2, m.
+    pub a2: f64,
+    /// Forearm a3, m.
+    pub a3: f64,
+    /// The configuration of a Cartesian path or joint waypoints (an `avoid` path chooses its
+    /// own).
+    pub configuration: Option<Sir1ConfigurationSpec>,
+}
+
+/// An elbow branch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ElbowSpec {
+    /// Elbow up (thesis k2 = +1).
+    Up,
+    /// Elbow down (thesis k2 = −1).
+    Down,
+}
+
+/// The PUMA 560's configuration: named, or the thesis's k1, k2, k3.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PumaConfigurationSpec {
+    /// "left" (k1 = +1) or "right" (k1 = −1).
+    pub shoulder: Option<ShoulderSpec>,
+    /// "up" (k2 = +1) or "down" (k2 = −1).
+    pub elbow: Option<ElbowSpec>,
+    /// "no-flip" (k3 = +1) or "flip" (k3 = −1).
+    pub wrist: Option<WristSpec>,
+    /// The thesis's (k1, k2, k3), each ±1, instead of the names.
+    pub k: Option<[i32; 3]>,
+}
+
+/// A shoulder branch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShoulderSpec {
+    /// Lefty (k1 = +1).
+    Left,
+    /// Righty (k1 = −1).
+    Right,
+}
+
+/// A wrist branch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WristSpec {
+    /// θ5 ≥ 0 (k3 = +1).
+    NoFlip,
+    /// θ5 < 0 (k3 = −1).
+    Flip,
+}
+
+/// The SIR-1's configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sir1ConfigurationSpec {
+    /// "front" or "back": the arm reaching towards the target or over its base.
+    pub facing: FacingSpec,
+    /// "up" or "down".
+    pub elbow: ElbowSpec,
+}
+
+/// Which way the SIR-1 faces its target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FacingSpec {
+    /// Towards the target.
+    Front,
+    /// Over the base, away from it.
+    Back,
+}
+
+/// The thesis's PUMA 560 dimensions, m.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Puma560DimensionSpec {
+    /// Forearm offset (DH a3).
+    pub l0: f64,
+    /// Shoulder height (DH d1).
+    pub l1: f64,
+    /// Upper arm (DH a2).
+    pub l2: f64,
+    /// Elbow to wrist centre.
+    pub l3: f64,
+    /// Wrist centre to flange (DH d6).
+    pub l4: f64,
+    /// Shoulder offset.
+    pub d1: f64,
+    /// Forearm offset back towards the trunk.
+    pub d2: f64,
+}
+
+/// The classic DH dimensions of the PUMA 560, m.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Puma560DhDimensionSpec {
+    /// d1.
+    pub d1: f64,
+    /// a2.
+    pub a2: f64,
+    /// d3.
+    pub d3: f64,
+    /// a3.
+    pub a3: f64,
+    /// d4.
+    pub d4: f64,
+    /// d6.
+    pub d6: f64,
+}
+
+/// The motion, by `kind`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PathSpec {
+    /// `kind = "line"`: a straight line between two poses with a time law.
+    Line(LineSpec),
+    /// `kind = "corners"`: lines through points, their corners cut by parabolic blends.
+    Corners(CornersSpec),
+    /// `kind = "thesis-cycloid"`: the thesis's cycloid (section 4.3.1).
+    ThesisCycloid(ThesisCycloidSpec),
+    /// `kind = "joints"`: joint waypoints joined by a time law or by via-point cubics.
+    Joints(JointsSpec),
+    /// `kind = "avoid"`: SIR-1 from one tip point to another around the `[obstacle]`.
+    Avoid(AvoidSpec),
+}
+
+/// The values of `path.kind`.
+pub const PATH_KINDS: [&str; 5] = ["line", "corners", "thesis-cycloid", "joints", "avoid"];
+
+/// A straight line.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineSpec {
+    /// The start pose.
+    pub start: PoseSpec,
+    /// The end pose.
+    pub end: PoseSpec,
+    /// The time law along the line (rest to rest).
+    pub law: LawSpec,
+}
+
+/// Lines with parabolic corners.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CornersSpec {
+    /// The points, m.
+    pub points: Vec<[f64; 3]>,
+    /// The time of each point, s.
+    pub times: Vec<f64>,
+    /// The half-width t′ of each corner, s.
+    pub half_width: f64,
+    /// The constant orientation, roll-pitch-yaw, rad (default none).
+    pub rpy: Option<[f64; 3]>,
+}
+
+/// The thesis's cycloid.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThesisCycloidSpec {
+    /// The cycloid's scale, m (default 0.001, the reconstruction's).
+    pub scale: Option<f64>,
+    /// Start time Ts, s (default 0.01).
+    pub start_time: Option<f64>,
+    /// End time, s (default 1).
+    pub end_time: Option<f64>,
+}
+
+/// Joint waypoints.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointsSpec {
+    /// The time of each waypoint, s, increasing.
+    pub times: Vec<f64>,
+    /// The joint angles at each waypoint, rad.
+    pub waypoints: Vec<Vec<f64>>,
+    /// The law between waypoints.
+    pub law: LawSpec,
+}
+
+/// A point-to-point SIR-1 move around an obstacle.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AvoidSpec {
+    /// The start tip point, m.
+    pub start: [f64; 3],
+    /// The goal tip point, m.
+    pub goal: [f64; 3],
+    /// Duration, s (default 1).
+    pub duration: Option<f64>,
+    /// Intervals the straight path is sampled in (default 32).
+    pub samples: Option<usize>,
+    /// "auto" (default), "around" (mode 1) or "over" (mode 0).
+    pub mode: Option<AvoidModeSpec>,
+    /// Clearance kept from the sphere, m (default 5 % of its radius).
+    pub margin: Option<f64>,
+}
+
+/// A pose: a position and an orientation as roll, pitch, yaw.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseSpec {
+    /// Position, m.
+    pub position: [f64; 3],
+    /// Roll, pitch, yaw about the fixed x, y, z axes, rad (default none).
+    pub rpy: Option<[f64; 3]>,
+}
+
+/// A time law.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LawSpec {
+    /// Which law.
+    pub kind: LawKind,
+    /// Duration, s (a line's; joint waypoints take theirs from `times`).
+    pub duration: Option<f64>,
+    /// Start time, s (a line's; default 0).
+    pub start_time: Option<f64>,
+    /// Trapezoidal only: each blend as a fraction of its segment's duration, in (0, 0.5].
+    pub blend: Option<f64>,
+}
+
+/// The time laws a job may name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LawKind {
+    /// Cubic, rest to rest.
+    Cubic,
+    /// Quintic, rest to rest with zero accelerations.
+    Quintic,
+    /// Harmonic, rest to rest.
+    Harmonic,
+    /// Cycloidal, rest to rest with zero accelerations.
+    Cycloid,
+    /// Trapezoidal velocity with parabolic blends.
+    Trapezoidal,
+    /// Joint waypoints only: cubics through every waypoint with the heuristic via
+    /// velocities, at rest at the ends.
+    ViaCubic,
+}
+
+/// Mode of an `avoid` path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AvoidModeSpec {
+    /// The paper's step 2 decides.
+    Auto,
+    /// Mode 1: around, by θ1.
+    Around,
+    /// Mode 0: over, by θ2 and θ3.
+    Over,
+}
+
+/// The obstacle: a cube and the sphere around it.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// The paper's placement: the sphere's centre at (distance, 0, 0), m.
+    pub distance: Option<f64>,
+    /// The paper's placement: the sphere's radius, m (the cube inside it).
+    pub radius: Option<f64>,
+    /// Or the cube itself: its centre, m.
+    pub centre: Option<[f64; 3]>,
+    /// Or the cube itself: its edge, m.
+    pub edge: Option<f64>,
+}
+
+/// Knot tolerances (the Cartesian stage).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ToleranceSpec {
+    /// Position deviation, m.
+    pub position: f64,
+    /// Orientation deviation, rad (default 1e-3).
+    pub orientation: Option<f64>,
+    /// Segmentation curvature tolerance, 1/m (default 50).
+    pub curvature: Option<f64>,
+    /// Polygon area tolerance, in (0, 1) (default 0.01).
+    pub polygon_area: Option<f64>,
+    /// Polygon angle band, rad (default 0.01).
+    pub angle: Option<f64>,
+    /// Most knots (default 100000).
+    pub max_knots: Option<usize>,
+}
+
+/// The joint splines through a Cartesian path's knots.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SplineSpec {
+    /// "procedure1" (default), "procedure2" or "reference".
+    pub method: Option<SplineMethodSpec>,
+    /// The joints' end states: "path" (default, the path's own motion) or "rest".
+    pub ends: Option<EndsSpec>,
+}
+
+/// A spline method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SplineMethodSpec {
+    /// The thesis's Procedure 1 (quartics, local smoothness).
+    Procedure1,
+    /// The thesis's Procedure 2 (quartics with pseudo-knots).
+    Procedure2,
+    /// The reference C² quintic spline.
+    Reference,
+}
+
+/// End states of the joint splines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EndsSpec {
+    /// The path's own velocity and acceleration, mapped to the joints.
+    Path,
+    /// At rest.
+    Rest,
+}
+
+/// Stepper motors tracking the joints.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrackingSpec {
+    /// "thesis": the Table IV motor behind each PUMA 560 gear (six joints).
+    pub preset: Option<MotorPresetSpec>,
+    /// Or one motor per joint.
+    pub motor: Option<Vec<MotorSpec>>,
+    /// Time between step times, s (default: the slowest motor's step time).
+    pub step_period: Option<f64>,
+    /// Time after the end for a lagging motor to catch up, s (default 0).
+    pub settle_time: Option<f64>,
+}
+
+/// A motor preset.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MotorPresetSpec {
+    /// The thesis's Table IV motors behind the PUMA 560's gears.
+    Thesis,
+}
+
+/// One stepper motor, at its shaft.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorSpec {
+    /// Steps per motor revolution.
+    pub steps_per_revolution: u32,
+    /// Top shaft speed, rad/s.
+    pub max_speed: f64,
+    /// Largest change of shaft speed, rad/s².
+    pub max_acceleration: f64,
+    /// Fastest pulse train, Hz.
+    pub max_pulse_rate: f64,
+    /// Motor turns per joint turn (default 1).
+    pub gear_ratio: Option<f64>,
+}
+
+/// The exported trajectory.
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSpec {
+    /// Samples per second (default 100 Hz); the last sample is always the end.
+    pub rate: Option<f64>,
+    /// The joints' names (default joint1, joint2, …).
+    pub joint_names: Option<Vec<String>>,
+}

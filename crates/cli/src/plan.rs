@@ -1,0 +1,418 @@
+//! Running a [`Request`]: the reachability check, the planner for its kind of motion, and
+//! what comes out of it (one profile per joint, the knot table, the report).
+
+use std::fmt::Write as _;
+
+use knotpath::avoidance::{Adjustment, plan_points};
+use knotpath::cartesian::{CartesianPath, TaskTarget};
+use knotpath::kinematics::{Arm, Planar2R};
+use knotpath::pipeline::Pipeline;
+use knotpath::profiles::Profile;
+use knotpath::tracking::{StepperMotor, TrackingSettings, track};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+use crate::build::{
+    AvoidRequest, BuiltArm, CartesianRequest, FieldError, JointsRequest, Motion, Request,
+};
+
+/// Instants at which `check` and `plan` try the inverse kinematics along a Cartesian path
+/// before planning (intervals; the ends included).
+pub const REACH_SAMPLES: usize = 256;
+
+/// One row of the knot table: a knot of a Cartesian path, a waypoint or a via point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KnotRow {
+    /// Time, s.
+    pub time: f64,
+    /// The tip (tool) position, m.
+    pub position: Vector3<f64>,
+    /// The tip orientation.
+    pub rotation: UnitQuaternion<f64>,
+    /// The joint angles, rad.
+    pub joints: Vec<f64>,
+    /// What the planner did at this point (via points of an `avoid` path).
+    pub note: Option<String>,
+}
+
+/// A planned job.
+pub struct Planned {
+    /// One profile per joint: position, velocity and acceleration at any time.
+    pub profiles: Vec<Box<dyn Profile>>,
+    /// The knot table.
+    pub knots: Vec<KnotRow>,
+    /// The report, one line per fact.
+    pub report: String,
+}
+
+impl Planned {
+    /// The trajectory's interval: the earliest start and the latest end of the joints.
+    #[must_use]
+    pub fn interval(&self) -> (f64, f64) {
+        let start = self
+            .profiles
+            .iter()
+            .map(|p| p.start_time())
+            .fold(f64::INFINITY, f64::min);
+        let end = self
+            .profiles
+            .iter()
+            .map(|p| p.end_time())
+            .fold(f64::NEG_INFINITY, f64::max);
+        (start, end)
+    }
+}
+
+/// A planning failure: the job is valid but the planner could not meet it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PlanFailure {
+    /// The stage that failed.
+    pub stage: &'static str,
+    /// Why.
+    pub message: String,
+}
+
+impl std::fmt::Display for PlanFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} failed: {}", self.stage, self.message)
+    }
+}
+
+impl std::error::Error for PlanFailure {}
+
+/// Why a request did not plan.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PlanError {
+    /// A value the checks before planning refuse (an unreachable path).
+    Field(FieldError),
+    /// The planner failed.
+    Failure(PlanFailure),
+}
+
+impl std::fmt::Display for PlanError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Field(e) => e.fmt(f),
+            Self::Failure(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+impl From<FieldError> for PlanError {
+    fn from(e: FieldError) -> Self {
+        Self::Field(e)
+    }
+}
+
+fn failure(stage: &'static str, e: impl std::fmt::Display) -> PlanError {
+    PlanError::Failure(PlanFailure {
+        stage,
+        message: e.to_string(),
+    })
+}
+
+/// The checks `knotpath check` makes beyond the job's values: that the arm reaches a
+/// Cartesian path at [`REACH_SAMPLES`] + 1 instants in its configuration, and the ends of an
+/// `avoid` path in some configuration.
+///
+/// # Errors
+/// A [`FieldError`] on `path` saying where the arm cannot reach.
+pub fn check_reach(request: &Request) -> Result<(), FieldError> {
+    match &request.motion {
+        Motion::Cartesian(c) => match &request.arm {
+            BuiltArm::Planar2R(a, k) => reach(a, *k, &*c.path),
+            BuiltArm::Puma560(a, k) => reach(a, *k, &*c.path),
+            BuiltArm::Puma560Dh(a, k) => reach(a, *k, &*c.path),
+            BuiltArm::Sir1(a, k) => reach(a, *k, &*c.path),
+        },
+        Motion::Avoid(request_avoid) => match &request.arm {
+            BuiltArm::Sir1(arm, _) => {
+                for (field, point) in [
+                    ("path.start", request_avoid.start),
+                    ("path.goal", request_avoid.goal),
+                ] {
+                    if arm.inverse_all(&point).is_empty() {
+                        let e = arm
+                            .inverse(&point, Default::default())
+                            .err()
+                            .map_or_else(|| "no solution".to_owned(), |e| e.to_string());
+                        return Err(FieldError::new(
+                            field,
+                            format!(
+                                "the arm cannot reach ({}, {}, {}) m: {e}",
+                                point.x, point.y, point.z
+                            ),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            _ => Err(FieldError::new(
+                "path.kind",
+                "an `avoid` path needs the SIR-1 arm",
+            )),
+        },
+        // The waypoints' limits were checked when the request was built.
+        Motion::Joints(_) => Ok(()),
+    }
+}
+
+fn reach<A>(
+    arm: &A,
+    configuration: A::Configuration,
+    path: &dyn CartesianPath,
+) -> Result<(), FieldError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+{
+    let (t0, tf) = (path.start_time(), path.end_time());
+    for k in 0..=REACH_SAMPLES {
+        let t = if k == REACH_SAMPLES {
+            tf
+        } else {
+            t0 + (tf - t0) * (k as f64 / REACH_SAMPLES as f64)
+        };
+        let pose = path.pose(t);
+        let p = pose.translation.vector;
+        let target = A::Target::from_pose(&pose, t).map_err(|e| FieldError::new("path", e))?;
+        arm.inverse(&target, configuration).map_err(|e| {
+            FieldError::new(
+                "path",
+                format!(
+                    "the arm cannot reach the path at t = {t} s, position ({:.6}, {:.6}, {:.6}) m, in the configuration {configuration:?}: {e}",
+                    p.x, p.y, p.z
+                ),
+            )
+        })?;
+    }
+    Ok(())
+}
+
+/// Plans a request.
+///
+/// # Errors
+/// [`PlanError::Field`] for a path the arm cannot reach, [`PlanError::Failure`] for a stage
+/// that failed.
+pub fn plan(request: Request) -> Result<Planned, PlanError> {
+    check_reach(&request)?;
+    let tracking = request.tracking.as_ref();
+    match request.motion {
+        Motion::Cartesian(c) => match &request.arm {
+            BuiltArm::Planar2R(a, k) => plan_cartesian(a, *k, &c, tracking),
+            BuiltArm::Puma560(a, k) => plan_cartesian(a, *k, &c, tracking),
+            BuiltArm::Puma560Dh(a, k) => plan_cartesian(a, *k, &c, tracking),
+            BuiltArm::Sir1(a, k) => plan_cartesian(a, *k, &c, tracking),
+        },
+        Motion::Joints(j) => plan_joints(&request.arm, j, tracking),
+        Motion::Avoid(a) => match &request.arm {
+            BuiltArm::Sir1(arm, _) => plan_avoid(arm, &a, tracking),
+            _ => Err(FieldError::new("path.kind", "an `avoid` path needs the SIR-1 arm").into()),
+        },
+    }
+}
+
+fn plan_cartesian<A>(
+    arm: &A,
+    configuration: A::Configuration,
+    request: &CartesianRequest,
+    tracking: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+) -> Result<Planned, PlanError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+{
+    let mut pipeline = Pipeline::new(arm, configuration, &*request.path, request.tolerances)
+        .settings(request.settings)
+        .spline(request.spline)
+        .end_states(request.ends.clone());
+    if let Some((motors, settings)) = tracking {
+        pipeline = pipeline.motors(motors, *settings);
+    }
+    let plan = pipeline.plan().map_err(|e| failure("the pipeline", e))?;
+    let knots = plan
+        .knots
+        .iter()
+        .map(|k| KnotRow {
+            time: k.time,
+            position: k.pose.translation.vector,
+            rotation: k.pose.rotation,
+            joints: k.joints.as_ref().to_vec(),
+            note: None,
+        })
+        .collect();
+    let report = plan.report.to_string();
+    Ok(Planned {
+        profiles: plan
+            .splines
+            .into_iter()
+            .map(|s| Box::new(s) as Box<dyn Profile>)
+            .collect(),
+        knots,
+        report,
+    })
+}
+
+/// The tip pose of joint vector `q`.
+fn tip_pose(arm: &BuiltArm, q: &[f64]) -> Isometry3<f64> {
+    fn joints<const N: usize>(q: &[f64]) -> [f64; N] {
+        let mut out = [0.0; N];
+        for (o, v) in out.iter_mut().zip(q) {
+            *o = *v;
+        }
+        out
+    }
+    match arm {
+        BuiltArm::Planar2R(a, _) => planar_pose(a, &joints(q)),
+        BuiltArm::Puma560(a, _) => a.forward(&joints(q)),
+        BuiltArm::Puma560Dh(a, _) => Arm::forward(a, &joints(q)),
+        BuiltArm::Sir1(a, _) => a.tip_frame(&joints(q)),
+    }
+}
+
+fn planar_pose(arm: &Planar2R, q: &[f64; 2]) -> Isometry3<f64> {
+    let pose = arm.pose(q);
+    Isometry3::from_parts(
+        Translation3::new(pose.translation.x, pose.translation.y, 0.0),
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), pose.rotation.angle()),
+    )
+}
+
+fn plan_joints(
+    arm: &BuiltArm,
+    request: JointsRequest,
+    tracking: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+) -> Result<Planned, PlanError> {
+    let knots = request
+        .times
+        .iter()
+        .zip(&request.waypoints)
+        .map(|(&time, q)| {
+            let pose = tip_pose(arm, q);
+            KnotRow {
+                time,
+                position: pose.translation.vector,
+                rotation: pose.rotation,
+                joints: q.clone(),
+                note: None,
+            }
+        })
+        .collect();
+    let mut report = String::new();
+    let (t0, tf) = (request.times[0], request.times[request.times.len() - 1]);
+    let _ = writeln!(
+        report,
+        "joint waypoints: {} waypoints over [{t0}, {tf}] s, law {:?}",
+        request.waypoints.len(),
+        request.law
+    );
+    track_into(&mut report, &request.profiles, tracking)?;
+    Ok(Planned {
+        profiles: request.profiles,
+        knots,
+        report,
+    })
+}
+
+fn plan_avoid(
+    arm: &knotpath::kinematics::Sir1,
+    request: &AvoidRequest,
+    tracking: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+) -> Result<Planned, PlanError> {
+    let plan = plan_points(
+        arm,
+        &request.obstacle,
+        &request.start,
+        &request.goal,
+        &request.settings,
+    )
+    .map_err(|e| failure("obstacle avoidance", e))?;
+    let knots = plan
+        .via_points
+        .iter()
+        .map(|v| {
+            let pose = arm.tip_frame(&v.joints);
+            KnotRow {
+                time: v.time,
+                position: pose.translation.vector,
+                rotation: pose.rotation,
+                joints: v.joints.to_vec(),
+                note: Some(
+                    match v.adjustment {
+                        Adjustment::Kept => "kept",
+                        Adjustment::Around => "around",
+                        Adjustment::Over { .. } => "over",
+                    }
+                    .to_owned(),
+                ),
+            }
+        })
+        .collect();
+    let mut report = String::new();
+    let _ = writeln!(
+        report,
+        "obstacle avoidance: mode {}, {} via points{}, configurations {:?}",
+        plan.mode.map_or_else(
+            || "none (the straight path is clear)".to_owned(),
+            |m| m.to_string()
+        ),
+        plan.via_points.len(),
+        if plan.held {
+            ", one raised pose held"
+        } else {
+            ""
+        },
+        plan.configurations,
+    );
+    let (link, straight) = plan.straight.min_sphere();
+    let _ = writeln!(
+        report,
+        "straight path: nearest the sphere {:.6} m (link {}) at t = {:.6} s",
+        straight.value,
+        link + 1,
+        straight.time
+    );
+    let _ = writeln!(report, "planned path: {}", plan.verification);
+    let profiles: Vec<Box<dyn Profile>> = plan
+        .trajectory
+        .joints()
+        .iter()
+        .map(|s| Box::new(s.clone()) as Box<dyn Profile>)
+        .collect();
+    track_into(&mut report, &profiles, tracking)?;
+    Ok(Planned {
+        profiles,
+        knots,
+        report,
+    })
+}
+
+fn sir1_configuration(c: knotpath::kinematics::Sir1Configuration) -> String {
+    use knotpath::kinematics::{Elbow, Facing};
+    let facing = match c.facing {
+        Facing::Front => "front",
+        Facing::Back => "back",
+    };
+    let elbow = match c.elbow {
+        Elbow::Up => "elbow up",
+        Elbow::Down => "elbow down",
+    };
+    format!("{facing}, {elbow}")
+}
+
+/// Tracks `profiles` with the motors, if any, and adds one line per joint to the report.
+fn track_into(
+    report: &mut String,
+    profiles: &[Box<dyn Profile>],
+    tracking: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+) -> Result<(), PlanError> {
+    let Some((motors, settings)) = tracking else {
+        return Ok(());
+    };
+    let tracked = track(profiles, motors, settings).map_err(|e| failure("tracking", e))?;
+    for (j, joint) in tracked.joints.iter().enumerate() {
+        let _ = writeln!(report, "motor {}: {}", j + 1, joint.report);
+    }
+    Ok(())
+}

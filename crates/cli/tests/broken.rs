@@ -1,0 +1,463 @@
+//! End to end: broken and inconsistent jobs. Each must fail with its exit code and a message
+//! naming the field (and, for syntax and type errors, the line and column), and leave no
+//! output behind.
+
+mod common;
+
+use common::knotpath_in;
+
+/// A valid job (Example 363's line) that the cases below break one way each.
+const LINE: &str = r#"[arm]
+model = "planar-2r"
+lengths = [0.25, 0.25]
+elbow = "down"
+
+[path]
+kind = "line"
+start = { position = [0.41122, 0.2636321464, 0.0] }
+end = { position = [-0.028188, 0.37782549744, 0.0] }
+law = { kind = "cubic", duration = 10.0 }
+
+[tolerances]
+position = 5e-4
+"#;
+
+/// A valid joint-space job on the PUMA 560.
+const JOINTS: &str = r#"[arm]
+model = "puma560"
+configuration = { k = [-1, 1, 1] }
+
+[path]
+kind = "joints"
+times = [0.0, 1.0, 2.0]
+waypoints = [[0, 0, 0, 0, 0, 0], [0.1, 0.1, 0.1, 0.1, 0.1, 0.1], [0.2, 0, 0, 0, 0, 0]]
+law = { kind = "cycloid" }
+"#;
+
+/// A valid avoidance job (the paper's Example 1).
+const AVOID: &str = r#"[arm]
+model = "sir1"
+d1 = 1.0
+a2 = 3.0
+a3 = 2.0
+
+[path]
+kind = "avoid"
+start = [0.0, 3.0, 1.0]
+goal = [0.0, -3.0, 1.0]
+
+[obstacle]
+distance = 4.0
+radius = 2.0
+"#;
+
+struct Outcome {
+    code: Option<i32>,
+    stderr: String,
+    check_code: Option<i32>,
+}
+
+/// Writes `job` to a fresh directory, runs `plan` into `out` there, and checks that nothing
+/// but the job file is left (no output directory, no temporary).
+fn fails(job: &str) -> Outcome {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    std::fs::write(dir.path().join("job.toml"), job).expect("job written");
+    let run = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .expect("directory")
+        .map(|e| e.expect("entry").file_name())
+        .collect();
+    assert_eq!(left, ["job.toml"], "outputs left behind: {}", run.stderr);
+    assert!(run.stdout.is_empty(), "{}", run.stdout);
+    let check = knotpath_in(dir.path(), &["check", "job.toml"]);
+    Outcome {
+        code: run.code,
+        stderr: run.stderr,
+        check_code: check.code,
+    }
+}
+
+/// Asserts a refusal of the job (exit 3, from `check` as well) whose message holds every
+/// fragment.
+fn invalid(job: &str, fragments: &[&str]) {
+    let out = fails(job);
+    assert_eq!(out.code, Some(3), "{}", out.stderr);
+    assert_eq!(out.check_code, Some(3), "check: {}", out.stderr);
+    assert!(
+        out.stderr.starts_with("error: job.toml: "),
+        "{}",
+        out.stderr
+    );
+    for f in fragments {
+        assert!(out.stderr.contains(f), "{f:?} not in {}", out.stderr);
+    }
+}
+
+fn replace(job: &str, from: &str, to: &str) -> String {
+    assert!(job.contains(from), "{from:?}");
+    job.replacen(from, to, 1)
+}
+
+#[test]
+fn the_base_jobs_are_valid() {
+    for job in [LINE, JOINTS, AVOID] {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("job.toml"), job).unwrap();
+        let run = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
+        assert_eq!(run.code, Some(0), "{}", run.stderr);
+        assert!(dir.path().join("out/trajectory.json").is_file());
+    }
+}
+
+#[test]
+fn syntax_errors_give_line_and_column() {
+    invalid(
+        &replace(LINE, "[path]", "[path"),
+        &["TOML syntax error at line 6, column 6"],
+    );
+    invalid(
+        &replace(LINE, "lengths = [0.25, 0.25]", "lengths = [0.25, 0.25"),
+        &["TOML syntax error at line 4, column 1", "missing comma"],
+    );
+    invalid(
+        &replace(LINE, "position = 5e-4", "position = 5e-4\nposition = 1e-3"),
+        &["TOML syntax error at line 14, column 1", "duplicate key"],
+    );
+}
+
+#[test]
+fn unknown_fields_are_named_where_they_are() {
+    invalid(
+        &replace(LINE, "elbow = \"down\"", "elbow = \"down\"\nelbw = \"up\""),
+        &[
+            "invalid field `arm.elbw` at line 5, column 1",
+            "unknown field `elbw`",
+        ],
+    );
+    invalid(
+        &replace(LINE, "duration = 10.0", "duration = 10.0, durtion = 2.0"),
+        &[
+            "invalid field `path.law.durtion` at line 10, column 42",
+            "unknown field `durtion`",
+        ],
+    );
+    invalid(
+        &format!("nme = \"x\"\n{LINE}"),
+        &["invalid field `nme` at line 1, column 1", "`arm`, `path`"],
+    );
+    invalid(
+        &replace(
+            LINE,
+            "position = 5e-4",
+            "position = 5e-4\nposition_tolerance = 1.0",
+        ),
+        &["invalid field `tolerances.position_tolerance` at line 14"],
+    );
+}
+
+#[test]
+fn wrong_types_are_named_where_they_are() {
+    invalid(
+        &replace(LINE, "lengths = [0.25, 0.25]", "lengths = \"long\""),
+        &[
+            "invalid field `arm.lengths` at line 3, column 11",
+            "invalid type: string \"long\"",
+        ],
+    );
+    invalid(
+        &replace(
+            LINE,
+            "[-0.028188, 0.37782549744, 0.0]",
+            "[-0.028188, \"y\", 0.0]",
+        ),
+        &["invalid field `path.end.position[1]` at line 9, column 32"],
+    );
+    invalid(
+        &replace(LINE, "elbow = \"down\"", "elbow = \"sideways\""),
+        &[
+            "invalid field `arm.elbow` at line 4",
+            "unknown variant `sideways`",
+        ],
+    );
+    invalid(
+        &replace(LINE, "model = \"planar-2r\"", "model = 2"),
+        &[
+            "invalid field `arm.model` at line 2, column 9",
+            "expected a string",
+        ],
+    );
+}
+
+#[test]
+fn missing_values_are_named() {
+    invalid(
+        &replace(LINE, "lengths = [0.25, 0.25]\n", ""),
+        &["invalid field `arm.lengths`", "missing field `lengths`"],
+    );
+    invalid(
+        &replace(LINE, "[tolerances]\nposition = 5e-4\n", ""),
+        &["invalid field `tolerances`", "needs [tolerances]"],
+    );
+    invalid(
+        &replace(LINE, ", duration = 10.0", ""),
+        &["invalid field `path.law.duration`", "missing"],
+    );
+    invalid(
+        &replace(LINE, "model = \"planar-2r\"\n", ""),
+        &["invalid field `arm.model`", "missing field `model`"],
+    );
+    invalid(
+        &LINE[LINE.find("[path]").unwrap()..],
+        &["missing table `[arm]`"],
+    );
+    invalid(
+        &replace(AVOID, "[obstacle]\ndistance = 4.0\nradius = 2.0\n", ""),
+        &["invalid field `obstacle`", "missing"],
+    );
+}
+
+#[test]
+fn tolerances_must_be_positive() {
+    for value in ["0", "0.0", "-1e-3", "nan", "inf"] {
+        invalid(
+            &replace(LINE, "position = 5e-4", &format!("position = {value}")),
+            &[
+                "invalid field `tolerances.position`",
+                "must be a finite number above 0",
+            ],
+        );
+    }
+    invalid(
+        &replace(
+            LINE,
+            "position = 5e-4",
+            "position = 5e-4\norientation = -1.0",
+        ),
+        &["invalid field `tolerances.orientation`", "got -1"],
+    );
+    invalid(
+        &replace(
+            LINE,
+            "position = 5e-4",
+            "position = 5e-4\npolygon_area = 1.5",
+        ),
+        &[
+            "invalid field `tolerances.polygon_area`",
+            "below 1, got 1.5",
+        ],
+    );
+}
+
+#[test]
+fn unreachable_paths_are_refused_before_planning() {
+    // Beyond the 0.5 m reach of the 2R.
+    invalid(
+        &replace(LINE, "[-0.028188, 0.37782549744, 0.0]", "[0.6, 0.0, 0.0]"),
+        &[
+            "invalid field `path`",
+            "cannot reach the path at t = ",
+            "position (",
+        ],
+    );
+    // Off the planar arm's plane.
+    invalid(
+        &replace(
+            LINE,
+            "[-0.028188, 0.37782549744, 0.0]",
+            "[-0.028188, 0.37782549744, 0.1]",
+        ),
+        &["invalid field `path`", "z = "],
+    );
+    // An avoidance goal out of the SIR-1's reach (5 m from the shoulder at most).
+    invalid(
+        &replace(AVOID, "goal = [0.0, -3.0, 1.0]", "goal = [0.0, -9.0, 1.0]"),
+        &["invalid field `path.goal`", "cannot reach (0, -9, 1)"],
+    );
+}
+
+#[test]
+fn inconsistent_jobs_are_refused() {
+    invalid(
+        &replace(LINE, "model = \"planar-2r\"", "model = \"planar-3r\""),
+        &[
+            "invalid field `arm.model` at line 2, column 9",
+            "unknown model `planar-3r`",
+            "`sir1`",
+        ],
+    );
+    invalid(
+        &replace(LINE, "kind = \"line\"", "kind = \"spiral\""),
+        &[
+            "invalid field `path.kind` at line 7",
+            "unknown kind `spiral`",
+        ],
+    );
+    invalid(
+        &replace(LINE, "kind = \"cubic\"", "kind = \"via-cubic\""),
+        &[
+            "invalid field `path.law.kind`",
+            "via-cubic joins joint waypoints",
+        ],
+    );
+    invalid(
+        &replace(LINE, "kind = \"cubic\"", "kind = \"trapezoidal\""),
+        &["invalid field `path.law.blend`", "missing"],
+    );
+    invalid(
+        &replace(
+            LINE,
+            "kind = \"cubic\"",
+            "kind = \"trapezoidal\", blend = 0.7",
+        ),
+        &["invalid field `path.law.blend`", "(0, 0.5], got 0.7"],
+    );
+    invalid(
+        &replace(LINE, "duration = 10.0", "duration = -10.0"),
+        &["invalid field `path.law.duration`", "got -10"],
+    );
+    invalid(
+        &format!("{LINE}\n[obstacle]\ndistance = 4.0\nradius = 2.0\n"),
+        &["invalid field `obstacle`", "only an `avoid` path"],
+    );
+    invalid(
+        &format!("{LINE}\n[tracking]\npreset = \"thesis\"\n"),
+        &["invalid field `tracking.preset`", "the arm has 2"],
+    );
+    invalid(
+        &format!("{LINE}\n[tracking]\n"),
+        &["invalid field `tracking`", "not both or neither"],
+    );
+    invalid(
+        &format!("{LINE}\n[output]\njoint_names = [\"a\"]\n"),
+        &[
+            "invalid field `output.joint_names`",
+            "1 names given, the arm has 2",
+        ],
+    );
+    invalid(
+        &format!("{LINE}\n[output]\nrate = 0\n"),
+        &["invalid field `output.rate`", "above 0, got 0"],
+    );
+    invalid(
+        &format!("{LINE}\n[output]\nrate = 1e9\n"),
+        &["invalid field `output.rate`", "samples"],
+    );
+    invalid(
+        &replace(JOINTS, "k = [-1, 1, 1]", "k = [-1, 2, 1]"),
+        &["invalid field `arm.configuration.k`"],
+    );
+    invalid(
+        &replace(JOINTS, "[0.1, 0.1, 0.1, 0.1, 0.1, 0.1]", "[0.1, 0.1]"),
+        &[
+            "invalid field `path.waypoints[1]`",
+            "2 angles given, the arm has 6 joints",
+        ],
+    );
+    invalid(
+        &replace(JOINTS, "times = [0.0, 1.0, 2.0]", "times = [0.0, 2.0, 1.0]"),
+        &["invalid field `path.times[2]`", "times must increase"],
+    );
+    invalid(
+        &replace(JOINTS, "times = [0.0, 1.0, 2.0]", "times = [0.0, 2.0]"),
+        &["invalid field `path.waypoints`", "3 waypoints for 2 times"],
+    );
+    invalid(
+        &replace(JOINTS, "[0.2, 0, 0, 0, 0, 0]", "[0.2, 0, 0, 0, 0, 7.0]"),
+        &["invalid field `path.waypoints[2]`", "joint 6"],
+    );
+    invalid(
+        &replace(
+            JOINTS,
+            "law = { kind = \"cycloid\" }",
+            "law = { kind = \"cycloid\", duration = 2.0 }",
+        ),
+        &["invalid field `path.law.duration`", "path.times"],
+    );
+    invalid(
+        &format!("{JOINTS}\n[tolerances]\nposition = 1e-3\n"),
+        &["invalid field `tolerances`", "no Cartesian stage"],
+    );
+    invalid(
+        &replace(
+            AVOID,
+            "model = \"sir1\"\nd1 = 1.0\na2 = 3.0\na3 = 2.0",
+            "model = \"planar-2r\"\nlengths = [3.0, 2.0]\nelbow = \"up\"",
+        ),
+        &["invalid field `path.kind`", "SIR-1 arm only"],
+    );
+    invalid(
+        &replace(AVOID, "radius = 2.0", "radius = 2.0\nedge = 1.0"),
+        &["invalid field `obstacle`", "not a mix"],
+    );
+}
+
+#[test]
+fn planning_failures_exit_4_and_write_nothing() {
+    // Valid, but the knot cap cannot meet a 1 nm tolerance.
+    let capped = replace(LINE, "position = 5e-4", "position = 1e-9\nmax_knots = 3");
+    let out = fails(&capped);
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
+    assert_eq!(out.check_code, Some(0), "check does not plan");
+    assert!(out.stderr.contains("the pipeline failed"), "{}", out.stderr);
+    assert!(out.stderr.contains("more than 3 knots"), "{}", out.stderr);
+
+    // The tip starts inside the sphere: every configuration's arm cuts it.
+    let blocked = replace(AVOID, "start = [0.0, 3.0, 1.0]", "start = [3.0, 0.0, 0.5]");
+    let out = fails(&blocked);
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("obstacle avoidance failed"),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn unreadable_jobs_exit_3() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = knotpath_in(dir.path(), &["plan", "missing.toml"]);
+    assert_eq!(run.code, Some(3));
+    assert!(
+        run.stderr.contains("missing.toml: cannot read the job"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
+
+#[test]
+fn outputs_that_cannot_be_written_exit_5_and_leave_things_as_they_were() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("job.toml"), LINE).unwrap();
+    // The output "directory" is a file.
+    std::fs::write(dir.path().join("out"), "keep").unwrap();
+    let run = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
+    assert_eq!(run.code, Some(5), "{}", run.stderr);
+    assert!(run.stderr.contains("cannot write"), "{}", run.stderr);
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("out")).unwrap(),
+        "keep"
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}
+
+#[test]
+fn a_failed_plan_leaves_an_earlier_output_untouched() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("job.toml"), LINE).unwrap();
+    let first = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
+    assert_eq!(first.code, Some(0), "{}", first.stderr);
+    let before = std::fs::read(dir.path().join("out/trajectory.csv")).unwrap();
+    let capped = replace(LINE, "position = 5e-4", "position = 1e-9\nmax_knots = 3");
+    std::fs::write(dir.path().join("job.toml"), capped).unwrap();
+    let second = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
+    assert_eq!(second.code, Some(4));
+    assert_eq!(
+        std::fs::read(dir.path().join("out/trajectory.csv")).unwrap(),
+        before
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path().join("out")).unwrap().count(),
+        4
+    );
+}
