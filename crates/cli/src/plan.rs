@@ -352,7 +352,7 @@ fn plan_avoid(
     let mut report = String::new();
     let _ = writeln!(
         report,
-        "obstacle avoidance: mode {}, {} via points{}, configurations {:?}",
+        "obstacle avoidance: mode {}, {} via points{}, configurations {}",
         plan.mode.map_or_else(
             || "none (the straight path is clear)".to_owned(),
             |m| m.to_string()
@@ -363,7 +363,10 @@ fn plan_avoid(
         } else {
             ""
         },
-        plan.configurations,
+        plan.configurations.map_or_else(
+            || "as given".to_owned(),
+            |[s, g]| format!("{} to {}", sir1_configuration(s), sir1_configuration(g)),
+        ),
     );
     let (link, straight) = plan.straight.min_sphere();
     let _ = writeln!(
