@@ -103,7 +103,12 @@ fn load(path: &Path) -> Result<Request, CliError> {
         path: path.to_path_buf(),
         source,
     })?;
-    let job = parse_job(&text).map_err(|source| CliError::Parse {
+    load_text(&text, path)
+}
+
+/// Parses and builds a job's text; `path` names it in errors and gives the default name.
+fn load_text(text: &str, path: &Path) -> Result<Request, CliError> {
+    let job = parse_job(text).map_err(|source| CliError::Parse {
         path: path.to_path_buf(),
         source,
     })?;
@@ -169,11 +174,56 @@ fn check_command(path: &Path) -> Result<String, CliError> {
 
 fn plan_command(path: &Path, out: Option<&Path>, show: bool) -> Result<String, CliError> {
     let request = load(path)?;
-    let head = summary(&request);
     let dir = out.map_or_else(
         || Path::new(DEFAULT_OUT_ROOT).join(&request.name),
         Path::to_path_buf,
     );
+    let rendered = render(request, path, show)?;
+    let files: Vec<(&str, &[u8])> = rendered
+        .files
+        .iter()
+        .map(|(n, s)| (*n, s.as_bytes()))
+        .collect();
+    Stage::spin("writing", show, || write_all(&dir, &files))
+        .map_err(|(path, source)| CliError::Write { path, source })?;
+    let mut printed = rendered.report;
+    let _ = writeln!(
+        printed,
+        "wrote {} ({} samples), {}, {} ({} knots), {}",
+        dir.join(TRAJECTORY_CSV).display(),
+        rendered.samples,
+        dir.join(TRAJECTORY_JSON).display(),
+        dir.join(KNOTS_CSV).display(),
+        rendered.knots,
+        dir.join(REPORT_TXT).display(),
+    );
+    Ok(printed)
+}
+
+/// A planned job's outputs, in memory, before anything is written.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Rendered {
+    /// The report (also the contents of `report.txt`).
+    pub report: String,
+    /// Each output file's name and contents.
+    pub files: [(&'static str, String); 4],
+    /// Trajectory samples.
+    pub samples: usize,
+    /// Knot table rows.
+    pub knots: usize,
+}
+
+/// Plans a job's text and renders its outputs, writing nothing: what `plan` does before it
+/// writes. `path` names the job in errors and gives its default name; `show` allows progress.
+///
+/// # Errors
+/// As `plan`: an invalid job, an unreachable path, a planning failure.
+pub fn render_text(text: &str, path: &Path, show: bool) -> Result<Rendered, CliError> {
+    render(load_text(text, path)?, path, show)
+}
+
+fn render(request: Request, path: &Path, show: bool) -> Result<Rendered, CliError> {
+    let head = summary(&request);
     let (names, rate) = (request.joint_names.clone(), request.rate);
     let planned: Planned =
         Stage::spin("planning", show, || plan(request)).map_err(|e| match e {
@@ -201,35 +251,24 @@ fn plan_command(path: &Path, out: Option<&Path>, show: bool) -> Result<String, C
         report.push('\n');
     }
     report.push_str(&sampled_summary(&names, &samples, rate));
-    let files = Stage::spin("writing", show, || {
-        let json =
-            serde_json::to_string_pretty(&joint_trajectory(&names, &samples)).map_err(|e| {
-                CliError::Write {
-                    path: dir.join(TRAJECTORY_JSON),
-                    source: std::io::Error::other(e),
-                }
-            })?;
-        Ok::<_, CliError>([
+    let json = Stage::spin("rendering", show, || {
+        serde_json::to_string_pretty(&joint_trajectory(&names, &samples))
+    })
+    .map_err(|e| CliError::Write {
+        path: PathBuf::from(TRAJECTORY_JSON),
+        source: std::io::Error::other(e),
+    })?;
+    Ok(Rendered {
+        files: [
             (TRAJECTORY_CSV, trajectory_csv(&names, &samples)),
             (TRAJECTORY_JSON, json),
             (KNOTS_CSV, knots_csv(&names, &planned.knots)),
             (REPORT_TXT, report.clone()),
-        ])
-    })?;
-    let borrowed: Vec<(&str, &[u8])> = files.iter().map(|(n, s)| (*n, s.as_bytes())).collect();
-    Stage::spin("writing", show, || write_all(&dir, &borrowed))
-        .map_err(|(path, source)| CliError::Write { path, source })?;
-    let _ = writeln!(
+        ],
         report,
-        "wrote {} ({} samples), {}, {} ({} knots), {}",
-        dir.join(TRAJECTORY_CSV).display(),
-        samples.times.len(),
-        dir.join(TRAJECTORY_JSON).display(),
-        dir.join(KNOTS_CSV).display(),
-        planned.knots.len(),
-        dir.join(REPORT_TXT).display(),
-    );
-    Ok(report)
+        samples: samples.times.len(),
+        knots: planned.knots.len(),
+    })
 }
 
 /// Per joint: the range and the largest |q̇| and |q̈| at the exported instants.

@@ -47,6 +47,6 @@ pub mod load;
 pub mod plan;
 pub mod progress;
 
-pub use command::{Cli, Command, main};
+pub use command::{Cli, Command, Rendered, main, render_text, run};
 pub use error::CliError;
 pub use load::{Location, ParseError, parse_job};
