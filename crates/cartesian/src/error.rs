@@ -159,11 +159,12 @@ pub enum CartesianError {
     /// multiple of 2π inside its limits brings it closer: the joint-space interpolation would
     /// take the long way round.
     #[error(
-        "joint {joint} jumps from {from} rad to {to} rad between t = {start} and t = {end} and \
-         no equivalent angle inside its limits is nearer"
+        "joint {} jumps from {from} rad to {to} rad between t = {start} and t = {end} and \
+         no equivalent angle inside its limits is nearer",
+        joint + 1
     )]
     JointJump {
-        /// The joint (0-based).
+        /// The joint, from 0 (messages count joints from 1).
         joint: usize,
         /// Its angle at the earlier knot, rad.
         from: f64,

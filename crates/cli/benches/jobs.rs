@@ -1,5 +1,6 @@
 //! Speed of the command's work on each shipped job, in memory: parse, check, plan, sample at
-//! the job's rate and render the CSV, JSON and knot table (no file is written).
+//! the job's rate and stream the CSV, JSON, knot table and report to sinks (no file is
+//! written).
 
 use std::hint::black_box;
 use std::path::Path;
@@ -12,7 +13,7 @@ fn benches(c: &mut Criterion) {
     for job in &SHIPPED {
         let path = Path::new(job.path);
         c.bench_function(&format!("job {}", job.name), |b| {
-            b.iter(|| render_text(black_box(job.text), path, false));
+            b.iter(|| render_text(black_box(job.text), path));
         });
     }
 }

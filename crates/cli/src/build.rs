@@ -4,7 +4,7 @@
 use std::fmt;
 
 use knotpath::avoidance::{
-    self, MAX_DURATION, MIN_DURATION, MIN_SAMPLES, Mode, ModeChoice, Obstacle,
+    self, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES, Mode, ModeChoice, Obstacle,
 };
 use knotpath::cartesian::{
     CartesianPath, CornerPath, LinePath, MAX_KNOTS, Settings, THESIS_CYCLOID_SCALE,
@@ -17,11 +17,13 @@ use knotpath::kinematics::{
 use knotpath::pipeline::{EndStates, SplineChoice};
 use knotpath::profiles::Profile;
 use knotpath::splines::ViaPointTrajectory;
-use knotpath::tracking::{StepperMotor, TrackingSettings, thesis_motors};
+use knotpath::tracking::{
+    StepperMotor, TrackingError, TrackingSettings, check_settings, thesis_motors,
+};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
 
 use crate::job::{
-    ArmSpec, AvoidModeSpec, AvoidSpec, CornersSpec, ElbowSpec, EndsSpec, FacingSpec, Job,
+    ArmSpec, AvoidModeSpec, AvoidSpec, CornersSpec, ElbowSpec, EndsSpec, Exactly, FacingSpec, Job,
     JointsSpec, LawKind, LawSpec, LineSpec, MotorPresetSpec, ObstacleSpec, PathSpec, PoseSpec,
     PumaConfigurationSpec, ShoulderSpec, SplineMethodSpec, ThesisCycloidSpec, ToleranceSpec,
     TrackingSpec, WristSpec,
@@ -31,8 +33,31 @@ use crate::law::{Law, Stops};
 /// The output rate when a job names none, Hz.
 pub const DEFAULT_RATE: f64 = 100.0;
 
-/// The most trajectory samples a job may export (rate × duration).
-pub const MAX_SAMPLES: usize = 10_000_000;
+/// The most trajectory samples a job may export (rate × duration): 1 kHz for 16 minutes.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The highest output rate, Hz: one sample a microsecond, so that every sample's
+/// nanosecond `time_from_start` is distinct.
+pub const MAX_RATE: f64 = 1e6;
+
+/// The largest length or coordinate a job may give, m (beyond it squares and sums of the
+/// geometry lose their meaning long before they overflow).
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// The largest time or duration a job may give, s (11.6 days; f64 spaces microsecond
+/// samples evenly well past it).
+pub const MAX_TIME: f64 = 1e6;
+
+/// The shortest duration of a law, a waypoint interval or a path, s.
+pub const MIN_INTERVAL: f64 = 1e-6;
+
+/// The longest job or joint name.
+pub const MAX_NAME: usize = 64;
+
+/// Column names of the knot table that a joint may not take.
+pub const RESERVED_NAMES: [&str; 10] = [
+    "index", "time", "x", "y", "z", "qw", "qx", "qy", "qz", "note",
+];
 
 /// Default orientation tolerance, rad, when `[tolerances]` gives only a position.
 pub const DEFAULT_ORIENTATION_TOLERANCE: f64 = THESIS_TOLERANCES.orientation;
@@ -86,6 +111,17 @@ impl BuiltArm {
             Self::Puma560(..) => Puma560::JOINTS,
             Self::Puma560Dh(..) => Puma560Dh::JOINTS,
             Self::Sir1(..) => Sir1::JOINTS,
+        }
+    }
+
+    /// The joint limits, one per joint.
+    #[must_use]
+    pub fn limits(&self) -> Vec<knotpath::kinematics::JointLimits> {
+        match self {
+            Self::Planar2R(a, _) => a.limits().to_vec(),
+            Self::Puma560(a, _) => a.limits().to_vec(),
+            Self::Puma560Dh(a, _) => Arm::limits(a).to_vec(),
+            Self::Sir1(a, _) => a.limits().to_vec(),
         }
     }
 
@@ -191,10 +227,19 @@ pub struct Request {
 /// The first refused value, named by its field.
 pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
     let name = match &job.name {
-        Some(name) => check_name("name", name)?,
-        None => default_name.to_owned(),
+        Some(name) => check_name(name).map_err(|m| FieldError::new("name", m))?,
+        None => check_name(default_name).map_err(|m| {
+            FieldError::new(
+                "name",
+                format!("missing, and the job file's name does not make one: {m}"),
+            )
+        })?,
     };
-    let arm = build_arm(&job.arm)?;
+    let configured = matches!(
+        job.path,
+        PathSpec::Line(_) | PathSpec::Corners(_) | PathSpec::ThesisCycloid(_)
+    );
+    let arm = build_arm(&job.arm, configured)?;
     let joints = arm.joints();
     let (path_kind, motion) = match &job.path {
         PathSpec::Line(line) => (
@@ -227,16 +272,22 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
             format!("only an `avoid` path plans around an obstacle (path.kind = {path_kind})"),
         ));
     }
+    let (t0, tf) = motion.interval();
     let tracking = job
         .tracking
         .as_ref()
-        .map(|t| build_tracking(t, &arm))
+        .map(|t| build_tracking(t, &arm, (t0, tf)))
         .transpose()?;
     let rate = match job.output.rate {
-        Some(rate) => positive("output.rate", rate)?,
+        Some(rate) if rate.is_finite() && rate > 0.0 && rate <= MAX_RATE => rate,
+        Some(rate) => {
+            return Err(FieldError::new(
+                "output.rate",
+                format!("must be above 0 and at most {MAX_RATE} Hz, got {rate}"),
+            ));
+        }
         None => DEFAULT_RATE,
     };
-    let (t0, tf) = motion.interval();
     let samples = crate::export::sample_count(t0, tf, rate);
     if samples > MAX_SAMPLES {
         return Err(FieldError::new(
@@ -262,9 +313,11 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
     })
 }
 
-/// A name used as a directory: letters, digits, `-`, `_` and `.`, not starting with `.`.
-fn check_name(field: &str, name: &str) -> Result<String, FieldError> {
+/// A name used as a directory: letters, digits, `-`, `_` and `.`, not starting with `.`, at
+/// most [`MAX_NAME`] characters.
+fn check_name(name: &str) -> Result<String, String> {
     let fine = !name.is_empty()
+        && name.len() <= MAX_NAME
         && !name.starts_with('.')
         && name
             .chars()
@@ -272,11 +325,8 @@ fn check_name(field: &str, name: &str) -> Result<String, FieldError> {
     if fine {
         Ok(name.to_owned())
     } else {
-        Err(FieldError::new(
-            field,
-            format!(
-                "{name:?} is not a usable name: letters, digits, '-', '_' and '.' only, not starting with '.'"
-            ),
+        Err(format!(
+            "{name:?} is not a usable name: 1 to {MAX_NAME} letters, digits, '-', '_' and '.', not starting with '.'"
         ))
     }
 }
@@ -291,13 +341,22 @@ fn check_joint_names(names: &[String], joints: usize) -> Result<Vec<String>, Fie
     }
     for (i, name) in names.iter().enumerate() {
         let fine = !name.is_empty()
+            && name.len() <= MAX_NAME
             && name
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '/'));
         if !fine {
             return Err(FieldError::new(
                 format!("{field}[{i}]"),
-                format!("{name:?}: a joint name holds letters, digits, '-', '_', '.' and '/' only"),
+                format!(
+                    "{name:?}: a joint name holds 1 to {MAX_NAME} letters, digits, '-', '_', '.' and '/'"
+                ),
+            ));
+        }
+        if RESERVED_NAMES.contains(&name.as_str()) {
+            return Err(FieldError::new(
+                format!("{field}[{i}]"),
+                format!("{name:?} is a column of the knot table; name the joint otherwise"),
             ));
         }
         if names[..i].contains(name) {
@@ -334,6 +393,79 @@ fn positive(field: &str, value: f64) -> Result<f64, FieldError> {
     }
 }
 
+/// A coordinate: finite, at most [`MAX_LENGTH`] in size.
+fn coordinate(field: &str, value: f64) -> Result<f64, FieldError> {
+    if value.is_finite() && value.abs() <= MAX_LENGTH {
+        Ok(value)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be a finite number of metres, at most {MAX_LENGTH} in size, got {value}"),
+        ))
+    }
+}
+
+/// A length: above zero and at most [`MAX_LENGTH`].
+fn length(field: &str, value: f64) -> Result<f64, FieldError> {
+    if value.is_finite() && value > 0.0 && value <= MAX_LENGTH {
+        Ok(value)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be a length above 0 and at most {MAX_LENGTH} m, got {value}"),
+        ))
+    }
+}
+
+/// A point of three coordinates.
+fn point(field: &str, p: &Exactly<f64, 3>) -> Result<Point3<f64>, FieldError> {
+    for (i, &v) in p.0.iter().enumerate() {
+        coordinate(&format!("{field}[{i}]"), v)?;
+    }
+    Ok(Point3::from(p.0))
+}
+
+/// An instant: finite, at most [`MAX_TIME`] in size.
+fn instant(field: &str, value: f64) -> Result<f64, FieldError> {
+    if value.is_finite() && value.abs() <= MAX_TIME {
+        Ok(value)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be a finite time, at most {MAX_TIME} s in size, got {value}"),
+        ))
+    }
+}
+
+/// A duration: from [`MIN_INTERVAL`] to [`MAX_TIME`].
+fn duration(field: &str, value: f64) -> Result<f64, FieldError> {
+    if value.is_finite() && (MIN_INTERVAL..=MAX_TIME).contains(&value) {
+        Ok(value)
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be a duration from {MIN_INTERVAL} to {MAX_TIME} s, got {value}"),
+        ))
+    }
+}
+
+/// Times that increase by at least [`MIN_INTERVAL`], each an [`instant`].
+fn increasing(field: &str, times: &[f64]) -> Result<(), FieldError> {
+    for (i, &t) in times.iter().enumerate() {
+        instant(&format!("{field}[{i}]"), t)?;
+        if i > 0 && t - times[i - 1] < MIN_INTERVAL {
+            return Err(FieldError::new(
+                format!("{field}[{i}]"),
+                format!(
+                    "times must increase by at least {MIN_INTERVAL} s: {t} after {}",
+                    times[i - 1]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn elbow(spec: ElbowSpec) -> Elbow {
     match spec {
         ElbowSpec::Up => Elbow::Up,
@@ -341,60 +473,112 @@ fn elbow(spec: ElbowSpec) -> Elbow {
     }
 }
 
-fn build_arm(spec: &ArmSpec) -> Result<BuiltArm, FieldError> {
+/// The arm; `configured` says whether the path needs a configuration (a Cartesian path) or
+/// must not be given one (joint waypoints, an `avoid` path).
+fn build_arm(spec: &ArmSpec, configured: bool) -> Result<BuiltArm, FieldError> {
+    /// The configuration, required or refused.
+    fn usage<T: Copy>(
+        field: &str,
+        given: Option<T>,
+        configured: bool,
+    ) -> Result<Option<T>, FieldError> {
+        match (given, configured) {
+            (None, true) => Err(FieldError::new(
+                field,
+                "missing: a Cartesian path is followed in one arm configuration; name it",
+            )),
+            (Some(_), false) => Err(FieldError::new(
+                field,
+                "not used: joint waypoints fix the configuration themselves, and an `avoid` path chooses its own",
+            )),
+            (given, _) => Ok(given),
+        }
+    }
     match spec {
         ArmSpec::Planar2R(s) => {
-            let arm = Planar2R::new(s.lengths[0], s.lengths[1])
-                .map_err(|e| FieldError::new("arm.lengths", e))?;
-            Ok(BuiltArm::Planar2R(arm, elbow(s.elbow)))
+            let [l1, l2] = s.lengths.0;
+            length("arm.lengths[0]", l1)?;
+            length("arm.lengths[1]", l2)?;
+            let arm = Planar2R::new(l1, l2).map_err(|e| FieldError::new("arm.lengths", e))?;
+            let elbow = usage("arm.elbow", s.elbow, configured)?.map_or(Elbow::default(), elbow);
+            Ok(BuiltArm::Planar2R(arm, elbow))
         }
         ArmSpec::Puma560(s) => {
             let arm = match s.dimensions {
                 None => Puma560::standard(),
-                Some(d) => Puma560::new(Puma560Dimensions {
-                    l0: d.l0,
-                    l1: d.l1,
-                    l2: d.l2,
-                    l3: d.l3,
-                    l4: d.l4,
-                    d1: d.d1,
-                    d2: d.d2,
-                })
-                .map_err(|e| FieldError::new("arm.dimensions", e))?,
+                Some(d) => {
+                    for (name, v) in [
+                        ("l0", d.l0),
+                        ("l1", d.l1),
+                        ("l2", d.l2),
+                        ("l3", d.l3),
+                        ("l4", d.l4),
+                        ("d1", d.d1),
+                        ("d2", d.d2),
+                    ] {
+                        coordinate(&format!("arm.dimensions.{name}"), v)?;
+                    }
+                    Puma560::new(Puma560Dimensions {
+                        l0: d.l0,
+                        l1: d.l1,
+                        l2: d.l2,
+                        l3: d.l3,
+                        l4: d.l4,
+                        d1: d.d1,
+                        d2: d.d2,
+                    })
+                    .map_err(|e| FieldError::new("arm.dimensions", e))?
+                }
             };
             let arm = if s.one_turn_limits {
                 arm.with_one_turn_limits()
             } else {
                 arm
             };
+            let configuration = usage("arm.configuration", s.configuration, configured)?;
             Ok(BuiltArm::Puma560(
                 arm,
-                puma_configuration(&s.configuration)?,
+                puma_configuration(configuration.as_ref())?,
             ))
         }
         ArmSpec::Puma560Dh(s) => {
             let dimensions = match s.dimensions {
                 None => Puma560DhDimensions::CLASSIC,
-                Some(d) => Puma560DhDimensions {
-                    d1: d.d1,
-                    a2: d.a2,
-                    d3: d.d3,
-                    a3: d.a3,
-                    d4: d.d4,
-                    d6: d.d6,
-                },
+                Some(d) => {
+                    for (name, v) in [
+                        ("d1", d.d1),
+                        ("a2", d.a2),
+                        ("d3", d.d3),
+                        ("a3", d.a3),
+                        ("d4", d.d4),
+                        ("d6", d.d6),
+                    ] {
+                        coordinate(&format!("arm.dimensions.{name}"), v)?;
+                    }
+                    Puma560DhDimensions {
+                        d1: d.d1,
+                        a2: d.a2,
+                        d3: d.d3,
+                        a3: d.a3,
+                        d4: d.d4,
+                        d6: d.d6,
+                    }
+                }
             };
             let arm =
                 Puma560Dh::new(dimensions).map_err(|e| FieldError::new("arm.dimensions", e))?;
+            let configuration = usage("arm.configuration", s.configuration, configured)?;
             Ok(BuiltArm::Puma560Dh(
                 arm,
-                puma_configuration(&s.configuration)?,
+                puma_configuration(configuration.as_ref())?,
             ))
         }
         ArmSpec::Sir1(s) => {
+            length("arm.d1", s.d1)?;
+            length("arm.a2", s.a2)?;
+            length("arm.a3", s.a3)?;
             let arm = Sir1::new(s.d1, s.a2, s.a3).map_err(|e| FieldError::new("arm", e))?;
-            let configuration = s
-                .configuration
+            let configuration = usage("arm.configuration", s.configuration, configured)?
                 .map_or_else(Sir1Configuration::default, |c| {
                     Sir1Configuration::new(
                         match c.facing {
@@ -409,10 +593,16 @@ fn build_arm(spec: &ArmSpec) -> Result<BuiltArm, FieldError> {
     }
 }
 
-fn puma_configuration(spec: &PumaConfigurationSpec) -> Result<Puma560Configuration, FieldError> {
+/// The PUMA's configuration; `None` (waypoints) the default, never used.
+fn puma_configuration(
+    spec: Option<&PumaConfigurationSpec>,
+) -> Result<Puma560Configuration, FieldError> {
     let field = "arm.configuration";
+    let Some(spec) = spec else {
+        return Ok(Puma560Configuration::default());
+    };
     match spec.k {
-        Some([k1, k2, k3]) => {
+        Some(Exactly([k1, k2, k3])) => {
             if spec.shoulder.is_some() || spec.elbow.is_some() || spec.wrist.is_some() {
                 return Err(FieldError::new(
                     field,
@@ -439,8 +629,8 @@ fn puma_configuration(spec: &PumaConfigurationSpec) -> Result<Puma560Configurati
     }
 }
 
-fn rotation(field: &str, rpy: Option<[f64; 3]>) -> Result<UnitQuaternion<f64>, FieldError> {
-    let [r, p, y] = rpy.unwrap_or([0.0; 3]);
+fn rotation(field: &str, rpy: Option<&Exactly<f64, 3>>) -> Result<UnitQuaternion<f64>, FieldError> {
+    let [r, p, y] = rpy.map_or([0.0; 3], |a| a.0);
     for (i, v) in [r, p, y].into_iter().enumerate() {
         finite(&format!("{field}[{i}]"), v)?;
     }
@@ -448,13 +638,10 @@ fn rotation(field: &str, rpy: Option<[f64; 3]>) -> Result<UnitQuaternion<f64>, F
 }
 
 fn pose(field: &str, spec: &PoseSpec) -> Result<Isometry3<f64>, FieldError> {
-    for (i, &v) in spec.position.iter().enumerate() {
-        finite(&format!("{field}.position[{i}]"), v)?;
-    }
-    let [x, y, z] = spec.position;
+    let p = point(&format!("{field}.position"), &spec.position)?;
     Ok(Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        rotation(&format!("{field}.rpy"), spec.rpy)?,
+        Translation3::from(p.coords),
+        rotation(&format!("{field}.rpy"), spec.rpy.as_ref())?,
     ))
 }
 
@@ -482,7 +669,7 @@ fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
     let field = "path.law";
     let law = &spec.law;
     let duration = match law.duration {
-        Some(d) => positive(&format!("{field}.duration"), d)?,
+        Some(d) => duration(&format!("{field}.duration"), d)?,
         None => {
             return Err(FieldError::new(
                 format!("{field}.duration"),
@@ -513,24 +700,47 @@ fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
 }
 
 fn build_corners(spec: &CornersSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
-    let points: Vec<_> = spec.points.iter().map(|&p| Point3::from(p)).collect();
+    let points = spec
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| point(&format!("path.points[{i}]"), p))
+        .collect::<Result<Vec<_>, _>>()?;
+    increasing("path.times", &spec.times)?;
+    if spec.half_width.is_nan() || spec.half_width <= 0.0 || spec.half_width > MAX_TIME {
+        return Err(FieldError::new(
+            "path.half_width",
+            format!(
+                "must be a time above 0 and at most {MAX_TIME} s, got {}",
+                spec.half_width
+            ),
+        ));
+    }
     let path = CornerPath::new(
         &points,
         &spec.times,
         spec.half_width,
-        rotation("path.rpy", spec.rpy)?,
+        rotation("path.rpy", spec.rpy.as_ref())?,
     )
     .map_err(|e| FieldError::new("path", e))?;
     Ok(Box::new(path))
 }
 
 fn build_cycloid(spec: &ThesisCycloidSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
-    let path = ThesisCycloid::with_scale(
-        spec.scale.unwrap_or(THESIS_CYCLOID_SCALE),
+    let scale = length("path.scale", spec.scale.unwrap_or(THESIS_CYCLOID_SCALE))?;
+    let start = instant(
+        "path.start_time",
         spec.start_time.unwrap_or(THESIS_START_TIME),
-        spec.end_time.unwrap_or(THESIS_END_TIME),
-    )
-    .map_err(|e| FieldError::new("path", e))?;
+    )?;
+    let end = instant("path.end_time", spec.end_time.unwrap_or(THESIS_END_TIME))?;
+    if end - start < MIN_INTERVAL {
+        return Err(FieldError::new(
+            "path.end_time",
+            format!("must be at least {MIN_INTERVAL} s after the start time {start}, got {end}"),
+        ));
+    }
+    let path =
+        ThesisCycloid::with_scale(scale, start, end).map_err(|e| FieldError::new("path", e))?;
     Ok(Box::new(path))
 }
 
@@ -654,15 +864,7 @@ fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRequest, Fiel
             ),
         ));
     }
-    for (i, &t) in spec.times.iter().enumerate() {
-        finite(&format!("path.times[{i}]"), t)?;
-        if i > 0 && t <= spec.times[i - 1] {
-            return Err(FieldError::new(
-                format!("path.times[{i}]"),
-                format!("times must increase: {t} after {}", spec.times[i - 1]),
-            ));
-        }
-    }
+    increasing("path.times", &spec.times)?;
     for (i, waypoint) in spec.waypoints.iter().enumerate() {
         let field = format!("path.waypoints[{i}]");
         if waypoint.len() != joints {
@@ -747,11 +949,8 @@ fn build_avoid(
             "missing: an `avoid` path needs [obstacle] (distance and radius, or centre and edge)",
         ));
     };
-    for (name, point) in [("start", spec.start), ("goal", spec.goal)] {
-        for (i, v) in point.into_iter().enumerate() {
-            finite(&format!("path.{name}[{i}]"), v)?;
-        }
-    }
+    let start = point("path.start", &spec.start)?;
+    let goal = point("path.goal", &spec.goal)?;
     let defaults = avoidance::Settings::default();
     let duration = spec.duration.unwrap_or(defaults.duration);
     if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
@@ -761,21 +960,21 @@ fn build_avoid(
         ));
     }
     let samples = spec.samples.unwrap_or(defaults.samples);
-    if samples < MIN_SAMPLES {
+    if !(MIN_SAMPLES..=MAX_VIA_POINTS).contains(&samples) {
         return Err(FieldError::new(
             "path.samples",
-            format!("must be at least {MIN_SAMPLES}, got {samples}"),
+            format!("must be from {MIN_SAMPLES} to {MAX_VIA_POINTS}, got {samples}"),
         ));
     }
     let margin = spec
         .margin
         .map(|m| {
-            if m.is_finite() && m >= 0.0 {
+            if m.is_finite() && (0.0..=MAX_LENGTH).contains(&m) {
                 Ok(m)
             } else {
                 Err(FieldError::new(
                     "path.margin",
-                    format!("must be a finite number, 0 or more, got {m}"),
+                    format!("must be a length from 0 to {MAX_LENGTH} m, got {m}"),
                 ))
             }
         })
@@ -792,33 +991,52 @@ fn build_avoid(
         ..defaults
     };
     Ok(AvoidRequest {
-        start: Point3::from(spec.start),
-        goal: Point3::from(spec.goal),
+        start,
+        goal,
         obstacle: build_obstacle(obstacle)?,
         settings,
     })
 }
 
 fn build_obstacle(spec: &ObstacleSpec) -> Result<Obstacle, FieldError> {
-    match (spec.distance, spec.radius, spec.centre, spec.edge) {
+    let obstacle = match (spec.distance, spec.radius, spec.centre.as_ref(), spec.edge) {
         (Some(d), Some(r), None, None) => {
-            Obstacle::paper(d, r).map_err(|e| FieldError::new("obstacle", e))
+            length("obstacle.distance", d)?;
+            length("obstacle.radius", r)?;
+            Obstacle::paper(d, r).map_err(|e| FieldError::new("obstacle", e))?
         }
         (None, None, Some(c), Some(e)) => {
-            let cube = avoidance::Cube::new(Point3::from(c), e)
-                .map_err(|e| FieldError::new("obstacle", e))?;
-            Ok(Obstacle::new(cube))
+            let centre = point("obstacle.centre", c)?;
+            length("obstacle.edge", e)?;
+            let cube =
+                avoidance::Cube::new(centre, e).map_err(|e| FieldError::new("obstacle", e))?;
+            Obstacle::new(cube)
         }
-        _ => Err(FieldError::new(
+        _ => {
+            return Err(FieldError::new(
+                "obstacle",
+                "give `distance` and `radius` (the paper's placement) or `centre` and `edge` (the cube), not a mix",
+            ));
+        }
+    };
+    let sphere = obstacle.sphere();
+    if sphere.axis_distance() <= sphere.radius {
+        return Err(FieldError::new(
             "obstacle",
-            "give `distance` and `radius` (the paper's placement) or `centre` and `edge` (the cube), not a mix",
-        )),
+            format!(
+                "the sphere (radius {} m) reaches the arm's base axis ({} m from it): the planner goes around or over a sphere beside the axis only",
+                sphere.radius,
+                sphere.axis_distance()
+            ),
+        ));
     }
+    Ok(obstacle)
 }
 
 fn build_tracking(
     spec: &TrackingSpec,
     arm: &BuiltArm,
+    (t0, tf): (f64, f64),
 ) -> Result<(Vec<StepperMotor>, TrackingSettings), FieldError> {
     let joints = arm.joints();
     let motors = match (&spec.preset, &spec.motor) {
@@ -863,16 +1081,23 @@ fn build_tracking(
     };
     let mut settings = TrackingSettings::default();
     if let Some(period) = spec.step_period {
-        settings.step_period = Some(positive("tracking.step_period", period)?);
+        settings.step_period = Some(duration("tracking.step_period", period)?);
     }
     if let Some(settle) = spec.settle_time {
-        if !(settle.is_finite() && settle >= 0.0) {
+        if !(settle.is_finite() && (0.0..=MAX_TIME).contains(&settle)) {
             return Err(FieldError::new(
                 "tracking.settle_time",
-                format!("must be a finite number, 0 or more, got {settle}"),
+                format!("must be a time from 0 to {MAX_TIME} s, got {settle}"),
             ));
         }
         settings.settle_time = settle;
     }
+    check_settings(&motors, &settings, t0, tf).map_err(|e| {
+        let field = match e {
+            TrackingError::StepPeriodTooShort { .. } => "tracking.step_period",
+            _ => "tracking",
+        };
+        FieldError::new(field, e)
+    })?;
     Ok((motors, settings))
 }

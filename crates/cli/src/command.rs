@@ -9,12 +9,14 @@ use clap::{Parser, Subcommand};
 use crate::build::{Motion, Request, build};
 use crate::error::CliError;
 use crate::examples::{SHIPPED, find};
+use knotpath::kinematics::JointLimits;
+
 use crate::export::{
-    KNOTS_CSV, REPORT_TXT, Samples, TRAJECTORY_CSV, TRAJECTORY_JSON, instants, joint_trajectory,
-    knots_csv, sample, trajectory_csv, write_all,
+    KNOTS_CSV, REPORT_TXT, SampleSummary, Staging, StreamError, TRAJECTORY_CSV, TRAJECTORY_JSON,
+    Trajectory, sample_count, stream_trajectory, write_knots,
 };
 use crate::load::parse_job;
-use crate::plan::{PlanError, Planned, check_reach, plan};
+use crate::plan::{PlanError, PlanFailure, Planned, check_reach, plan};
 use crate::progress::{self, Stage};
 
 /// The directory `plan` writes into when no `--out` is given: `knotpath-out/<job name>`.
@@ -178,14 +180,11 @@ fn plan_command(path: &Path, out: Option<&Path>, show: bool) -> Result<String, C
         || Path::new(DEFAULT_OUT_ROOT).join(&request.name),
         Path::to_path_buf,
     );
-    let rendered = render(request, path, show)?;
-    let files: Vec<(&str, &[u8])> = rendered
-        .files
-        .iter()
-        .map(|(n, s)| (*n, s.as_bytes()))
-        .collect();
-    Stage::spin("writing", show, || write_all(&dir, &files))
-        .map_err(|(path, source)| CliError::Write { path, source })?;
+    let job = plan_request(request, path, show)?;
+    let write = |(path, source)| CliError::Write { path, source };
+    let mut staging = Staging::begin(&dir, &OUTPUT_FILES).map_err(write)?;
+    let rendered = render(&job, path, &dir, show, |name| staging.create(name))?;
+    Stage::spin("writing", show, || staging.commit()).map_err(write)?;
     let mut printed = rendered.report;
     let _ = writeln!(
         printed,
@@ -200,95 +199,146 @@ fn plan_command(path: &Path, out: Option<&Path>, show: bool) -> Result<String, C
     Ok(printed)
 }
 
-/// A planned job's outputs, in memory, before anything is written.
+/// The files `plan` writes.
+pub const OUTPUT_FILES: [&str; 4] = [TRAJECTORY_CSV, TRAJECTORY_JSON, KNOTS_CSV, REPORT_TXT];
+
+/// What `plan` printed and wrote.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Rendered {
     /// The report (also the contents of `report.txt`).
     pub report: String,
-    /// Each output file's name and contents.
-    pub files: [(&'static str, String); 4],
-    /// Trajectory samples.
+    /// Trajectory samples written.
     pub samples: usize,
-    /// Knot table rows.
+    /// Knot table rows written.
     pub knots: usize,
 }
 
-/// Plans a job's text and renders its outputs, writing nothing: what `plan` does before it
-/// writes. `path` names the job in errors and gives its default name; `show` allows progress.
+/// A planned request and what its export needs.
+struct PlannedJob {
+    head: String,
+    planned: Planned,
+    names: Vec<String>,
+    limits: Vec<JointLimits>,
+    rate: f64,
+}
+
+fn plan_request(request: Request, path: &Path, show: bool) -> Result<PlannedJob, CliError> {
+    let head = summary(&request);
+    let (names, rate, limits) = (
+        request.joint_names.clone(),
+        request.rate,
+        request.arm.limits(),
+    );
+    let planned = Stage::spin("planning", show, || plan(request)).map_err(|e| match e {
+        PlanError::Field(source) => CliError::Field {
+            path: path.to_path_buf(),
+            source,
+        },
+        PlanError::Failure(source) => CliError::Plan {
+            path: path.to_path_buf(),
+            source,
+        },
+    })?;
+    Ok(PlannedJob {
+        head,
+        planned,
+        names,
+        limits,
+        rate,
+    })
+}
+
+/// Plans a job's text and writes its outputs to sinks: everything `plan` does but the files
+/// (for measuring it). `path` names the job in errors and gives its default name.
 ///
 /// # Errors
 /// As `plan`: an invalid job, an unreachable path, a planning failure.
-pub fn render_text(text: &str, path: &Path, show: bool) -> Result<Rendered, CliError> {
-    render(load_text(text, path)?, path, show)
+pub fn render_text(text: &str, path: &Path) -> Result<Rendered, CliError> {
+    let job = plan_request(load_text(text, path)?, path, false)?;
+    render(&job, path, Path::new("(sink)"), false, |_| {
+        Ok(std::io::sink())
+    })
 }
 
-fn render(request: Request, path: &Path, show: bool) -> Result<Rendered, CliError> {
-    let head = summary(&request);
-    let (names, rate) = (request.joint_names.clone(), request.rate);
-    let planned: Planned =
-        Stage::spin("planning", show, || plan(request)).map_err(|e| match e {
-            PlanError::Field(source) => CliError::Field {
-                path: path.to_path_buf(),
-                source,
-            },
-            PlanError::Failure(source) => CliError::Plan {
-                path: path.to_path_buf(),
-                source,
-            },
-        })?;
-    let (t0, tf) = planned.interval();
-    let times = instants(t0, tf, rate).map_err(|samples| CliError::TooManySamples {
-        path: path.to_path_buf(),
-        samples,
-        max: crate::build::MAX_SAMPLES,
-    })?;
-    let mut stage = Stage::start("sampling", Some(times.len() as u64), show);
-    let samples = sample(&planned.profiles, &times, || stage.tick());
+/// Streams the trajectory, then writes the knot table and the report, each to the writer
+/// `open` gives for its file name.
+fn render<W: std::io::Write>(
+    job: &PlannedJob,
+    path: &Path,
+    dir: &Path,
+    show: bool,
+    mut open: impl FnMut(&str) -> Result<W, (PathBuf, std::io::Error)>,
+) -> Result<Rendered, CliError> {
+    let write = |(path, source)| CliError::Write { path, source };
+    let io = |name: &'static str| {
+        move |source| CliError::Write {
+            path: dir.join(name),
+            source,
+        }
+    };
+    let (start, end) = job.planned.interval();
+    let trajectory = Trajectory {
+        names: &job.names,
+        profiles: &job.planned.profiles,
+        limits: &job.limits,
+        start,
+        end,
+        rate: job.rate,
+    };
+    let count = sample_count(start, end, job.rate);
+    let (mut csv, mut json) = (
+        open(TRAJECTORY_CSV).map_err(write)?,
+        open(TRAJECTORY_JSON).map_err(write)?,
+    );
+    let mut stage = Stage::start("sampling and writing", Some(count as u64), show);
+    let streamed = stream_trajectory(&trajectory, &mut csv, &mut json, || stage.tick());
     stage.finish();
+    let summary = streamed.map_err(|e| match e {
+        StreamError::Io(source) => CliError::Write {
+            path: dir.join(TRAJECTORY_CSV),
+            source,
+        },
+        other => CliError::Plan {
+            path: path.to_path_buf(),
+            source: PlanFailure {
+                stage: "the trajectory's check",
+                message: other.to_string(),
+            },
+        },
+    })?;
+    csv.flush().map_err(io(TRAJECTORY_CSV))?;
+    json.flush().map_err(io(TRAJECTORY_JSON))?;
+    let mut knots = open(KNOTS_CSV).map_err(write)?;
+    write_knots(&mut knots, &job.names, &job.planned.knots).map_err(io(KNOTS_CSV))?;
+    knots.flush().map_err(io(KNOTS_CSV))?;
 
-    let mut report = format!("{head}\n{}", planned.report);
+    let mut report = format!("{}\n{}", job.head, job.planned.report);
     if !report.ends_with('\n') {
         report.push('\n');
     }
-    report.push_str(&sampled_summary(&names, &samples, rate));
-    let json = Stage::spin("rendering", show, || {
-        serde_json::to_string_pretty(&joint_trajectory(&names, &samples))
-    })
-    .map_err(|e| CliError::Write {
-        path: PathBuf::from(TRAJECTORY_JSON),
-        source: std::io::Error::other(e),
-    })?;
+    report.push_str(&sampled_summary(&job.names, &summary, job.rate));
+    let mut file = open(REPORT_TXT).map_err(write)?;
+    file.write_all(report.as_bytes())
+        .and_then(|()| file.flush())
+        .map_err(io(REPORT_TXT))?;
     Ok(Rendered {
-        files: [
-            (TRAJECTORY_CSV, trajectory_csv(&names, &samples)),
-            (TRAJECTORY_JSON, json),
-            (KNOTS_CSV, knots_csv(&names, &planned.knots)),
-            (REPORT_TXT, report.clone()),
-        ],
         report,
-        samples: samples.times.len(),
-        knots: planned.knots.len(),
+        samples: summary.samples,
+        knots: job.planned.knots.len(),
     })
 }
 
 /// Per joint: the range and the largest |q̇| and |q̈| at the exported instants.
-fn sampled_summary(names: &[String], samples: &Samples, rate: f64) -> String {
+fn sampled_summary(names: &[String], summary: &SampleSummary, rate: f64) -> String {
     let mut out = format!(
         "export: {} samples at {rate} Hz over [{}, {}] s\n",
-        samples.times.len(),
-        samples.times.first().copied().unwrap_or(0.0),
-        samples.times.last().copied().unwrap_or(0.0),
+        summary.samples, summary.span.0, summary.span.1,
     );
-    for (j, name) in names.iter().enumerate() {
-        let column = || samples.states.iter().filter_map(move |s| s.get(j));
-        let (lo, hi) = column().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
-            (lo.min(s.position), hi.max(s.position))
-        });
-        let v = column().map(|s| s.velocity.abs()).fold(0.0, f64::max);
-        let a = column().map(|s| s.acceleration.abs()).fold(0.0, f64::max);
+    for (name, r) in names.iter().zip(&summary.joints) {
         let _ = writeln!(
             out,
-            "  {name}: q in [{lo:.6}, {hi:.6}] rad, max |qdot| {v:.6} rad/s, max |qddot| {a:.6} rad/s² (at the samples)"
+            "  {name}: q in [{:.6}, {:.6}] rad, max |qdot| {:.6} rad/s, max |qddot| {:.6} rad/s² (at the samples)",
+            r.lowest, r.highest, r.max_velocity, r.max_acceleration
         );
     }
     out

@@ -1,15 +1,15 @@
-//! The exports: the joint trajectory sampled at the output rate (CSV, and JSON shaped like a
-//! ROS `trajectory_msgs/JointTrajectory`), the knot table (CSV), and writing them all or none.
+//! The exports: the joint trajectory sampled at the output rate and streamed to CSV and to
+//! JSON shaped like a ROS `trajectory_msgs/JointTrajectory`, the knot table (CSV), and the
+//! staging that puts them all in place or none.
 
-use std::fmt::Write as _;
-use std::fs;
-use std::io;
+use std::fs::{self, File};
+use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+use knotpath::kinematics::JointLimits;
 use knotpath::profiles::{Profile, State};
 use serde::Serialize;
 
-use crate::build::MAX_SAMPLES;
 use crate::plan::KnotRow;
 
 /// The trajectory's file names in the output directory.
@@ -21,91 +21,40 @@ pub const KNOTS_CSV: &str = "knots.csv";
 /// The report, as printed.
 pub const REPORT_TXT: &str = "report.txt";
 
-/// The trajectory at the output instants.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Samples {
-    /// The instants, s (path time).
-    pub times: Vec<f64>,
-    /// `states[k][j]`: joint j at instant k.
-    pub states: Vec<Vec<State>>,
-}
-
-/// How many instants [`instants`] gives over [`t0`, `tf`] at `rate` (saturating at
-/// `usize::MAX` for an absurd span).
+/// How many instants [`instant`] numbers over [`t0`, `tf`] at `rate`: t0 + k/rate while it
+/// falls before tf by more than a millionth of a period, then tf itself; always the start and
+/// the end when tf > t0. Saturates at `usize::MAX` for an absurd span.
 #[must_use]
 pub fn sample_count(t0: f64, tf: f64, rate: f64) -> usize {
-    let whole = ((tf - t0) * rate).floor();
-    if !(whole.is_finite() && whole >= 0.0) {
+    let span = (tf - t0) * rate;
+    if !span.is_finite() || span < 0.0 {
         return usize::MAX;
     }
-    if whole >= MAX_SAMPLES as f64 {
+    if span == 0.0 {
+        return 1;
+    }
+    let whole = span.floor();
+    if whole >= 1e15 {
         return usize::MAX;
     }
+    // Truncation is exact: 0 ≤ whole < 1e15 < 2^53.
     let steps = whole as usize;
-    let last = t0 + steps as f64 / rate;
-    if tf - last <= 1e-6 / rate {
-        steps + 1
+    let regular = if span - whole <= 1e-6 {
+        steps
     } else {
-        steps + 2
-    }
+        steps + 1
+    };
+    regular.max(1) + 1
 }
 
-/// The instants t0 + k/rate up to tf, and tf itself (the last regular instant is taken as
-/// tf when it falls within a millionth of a period of it).
-///
-/// # Errors
-/// The number of instants if it would exceed [`MAX_SAMPLES`] (jobs are refused before
-/// this, by `build`).
-pub fn instants(t0: f64, tf: f64, rate: f64) -> Result<Vec<f64>, usize> {
-    let count = sample_count(t0, tf, rate);
-    if count > MAX_SAMPLES {
-        return Err(count);
-    }
-    let mut times: Vec<f64> = (0..count)
-        .map(|k| {
-            let k = k as f64;
-            t0 + k / rate
-        })
-        .collect();
-    if let Some(last) = times.last_mut() {
-        *last = tf;
-    }
-    Ok(times)
-}
-
-/// Samples every profile at `times`; `tick` is called once per instant (for progress).
+/// Instant `k` of [`sample_count`]`(t0, tf, rate)` = `count`: t0 + k/rate, the last one tf.
 #[must_use]
-pub fn sample(profiles: &[Box<dyn Profile>], times: &[f64], mut tick: impl FnMut()) -> Samples {
-    let states = times
-        .iter()
-        .map(|&t| {
-            tick();
-            profiles.iter().map(|p| p.state(t)).collect()
-        })
-        .collect();
-    Samples {
-        times: times.to_vec(),
-        states,
+pub fn instant(t0: f64, tf: f64, rate: f64, k: usize, count: usize) -> f64 {
+    if k + 1 >= count {
+        tf
+    } else {
+        t0 + k as f64 / rate
     }
-}
-
-/// The trajectory as CSV: `time`, then `<joint>_q`, `<joint>_qdot`, `<joint>_qddot` for each
-/// joint (s, rad, rad/s, rad/s²). Numbers are written in full (shortest round-trip form).
-#[must_use]
-pub fn trajectory_csv(names: &[String], samples: &Samples) -> String {
-    let mut out = String::from("time");
-    for name in names {
-        let _ = write!(out, ",{name}_q,{name}_qdot,{name}_qddot");
-    }
-    out.push('\n');
-    for (t, states) in samples.times.iter().zip(&samples.states) {
-        let _ = write!(out, "{t}");
-        for s in states {
-            let _ = write!(out, ",{},{},{}", s.position, s.velocity, s.acceleration);
-        }
-        out.push('\n');
-    }
-    out
 }
 
 /// A ROS 2 `builtin_interfaces/Duration`.
@@ -118,15 +67,18 @@ pub struct Duration {
 }
 
 impl Duration {
-    /// The duration nearest `seconds` (≥ 0), to the nanosecond.
+    /// The duration nearest `seconds` (clamped to 0 and to `i32::MAX` s), to the nanosecond.
     #[must_use]
     pub fn from_seconds(seconds: f64) -> Self {
-        let total = (seconds.max(0.0) * 1e9)
+        let nanoseconds = (seconds.max(0.0) * 1e9)
             .round()
-            .min(f64::from(i32::MAX) * 1e9) as u64;
-        let sec = (total / 1_000_000_000) as i32;
-        let nanosec = (total % 1_000_000_000) as u32;
-        Self { sec, nanosec }
+            .min(f64::from(i32::MAX) * 1e9);
+        // Exact conversions: 0 ≤ nanoseconds ≤ 2^31 · 1e9 < 2^63.
+        let total = nanoseconds as u64;
+        Self {
+            sec: i32::try_from(total / 1_000_000_000).unwrap_or(i32::MAX),
+            nanosec: u32::try_from(total % 1_000_000_000).unwrap_or(0),
+        }
     }
 }
 
@@ -141,156 +93,537 @@ pub struct Header {
 
 /// A `trajectory_msgs/JointTrajectoryPoint`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct JointTrajectoryPoint {
+pub struct JointTrajectoryPoint<'a> {
     /// Joint angles, rad.
-    pub positions: Vec<f64>,
+    pub positions: &'a [f64],
     /// Joint rates, rad/s.
-    pub velocities: Vec<f64>,
+    pub velocities: &'a [f64],
     /// Joint accelerations, rad/s².
-    pub accelerations: Vec<f64>,
+    pub accelerations: &'a [f64],
     /// Empty: no efforts are planned.
-    pub effort: Vec<f64>,
+    pub effort: &'a [f64],
     /// Time from the trajectory's start.
     pub time_from_start: Duration,
 }
 
-/// A `trajectory_msgs/JointTrajectory`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct JointTrajectory {
-    /// The header.
-    pub header: Header,
-    /// The joints, in the order of every point's vectors.
-    pub joint_names: Vec<String>,
-    /// The points.
-    pub points: Vec<JointTrajectoryPoint>,
+/// What is sampled and against which limits.
+pub struct Trajectory<'a> {
+    /// The joints' names.
+    pub names: &'a [String],
+    /// One profile per joint.
+    pub profiles: &'a [Box<dyn Profile>],
+    /// The arm's joint limits, one per joint.
+    pub limits: &'a [JointLimits],
+    /// The first instant, s.
+    pub start: f64,
+    /// The last instant, s.
+    pub end: f64,
+    /// Samples per second.
+    pub rate: f64,
 }
 
-/// The trajectory as a ROS `JointTrajectory`, `time_from_start` measured from the first
-/// instant.
-#[must_use]
-pub fn joint_trajectory(names: &[String], samples: &Samples) -> JointTrajectory {
-    let t0 = samples.times.first().copied().unwrap_or(0.0);
-    JointTrajectory {
-        header: Header {
+/// One joint over the samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointRange {
+    /// Smallest angle, rad.
+    pub lowest: f64,
+    /// Largest angle, rad.
+    pub highest: f64,
+    /// Largest |q̇|, rad/s.
+    pub max_velocity: f64,
+    /// Largest |q̈|, rad/s².
+    pub max_acceleration: f64,
+}
+
+/// What the samples held.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampleSummary {
+    /// Number of samples.
+    pub samples: usize,
+    /// The first and last instants, s.
+    pub span: (f64, f64),
+    /// Per joint.
+    pub joints: Vec<JointRange>,
+}
+
+/// Why a trajectory could not be exported.
+#[derive(Debug)]
+pub enum StreamError {
+    /// Writing failed.
+    Io(io::Error),
+    /// A sample is NaN or infinite.
+    NotFinite {
+        /// Joint, from 0.
+        joint: usize,
+        /// Time, s.
+        time: f64,
+    },
+    /// A sample is outside the joint's limits.
+    OutOfLimits {
+        /// Joint, from 0.
+        joint: usize,
+        /// Time, s.
+        time: f64,
+        /// The angle, rad.
+        value: f64,
+        /// The limits.
+        limits: JointLimits,
+    },
+}
+
+impl std::fmt::Display for StreamError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Io(e) => e.fmt(f),
+            Self::NotFinite { joint, time } => write!(
+                f,
+                "joint {}'s trajectory is not finite at t = {time} s",
+                joint + 1
+            ),
+            Self::OutOfLimits {
+                joint,
+                time,
+                value,
+                limits,
+            } => write!(
+                f,
+                "joint {} reaches {value} rad at t = {time} s, outside its limits [{}, {}] rad",
+                joint + 1,
+                limits.lower,
+                limits.upper
+            ),
+        }
+    }
+}
+
+impl From<io::Error> for StreamError {
+    fn from(e: io::Error) -> Self {
+        Self::Io(e)
+    }
+}
+
+/// Samples the trajectory at its instants and writes each sample at once, as a CSV row and
+/// a JSON point; refuses a sample that is not finite or outside the joint limits. `tick` is
+/// called once per sample (for progress). Nothing is held but one sample.
+///
+/// The CSV: `time`, then `<joint>_q`, `<joint>_qdot`, `<joint>_qddot` for each joint (s, rad,
+/// rad/s, rad/s²), numbers in their shortest round-trip form. The JSON: a ROS
+/// `JointTrajectory`, `time_from_start` from the first instant.
+///
+/// # Errors
+/// [`StreamError`].
+pub fn stream_trajectory(
+    trajectory: &Trajectory<'_>,
+    csv: &mut impl Write,
+    json: &mut impl Write,
+    mut tick: impl FnMut(),
+) -> Result<SampleSummary, StreamError> {
+    let joints = trajectory.profiles.len();
+    let count = sample_count(trajectory.start, trajectory.end, trajectory.rate);
+    write!(csv, "time")?;
+    for name in trajectory.names {
+        write!(csv, ",{name}_q,{name}_qdot,{name}_qddot")?;
+    }
+    writeln!(csv)?;
+    json.write_all(b"{\n  \"header\": ")?;
+    serde_json::to_writer(
+        &mut *json,
+        &Header {
             stamp: Duration { sec: 0, nanosec: 0 },
             frame_id: String::new(),
         },
-        joint_names: names.to_vec(),
-        points: samples
-            .times
-            .iter()
-            .zip(&samples.states)
-            .map(|(&t, states)| JointTrajectoryPoint {
-                positions: states.iter().map(|s| s.position).collect(),
-                velocities: states.iter().map(|s| s.velocity).collect(),
-                accelerations: states.iter().map(|s| s.acceleration).collect(),
-                effort: Vec::new(),
-                time_from_start: Duration::from_seconds(t - t0),
-            })
-            .collect(),
+    )
+    .map_err(io::Error::from)?;
+    json.write_all(b",\n  \"joint_names\": ")?;
+    serde_json::to_writer(&mut *json, trajectory.names).map_err(io::Error::from)?;
+    json.write_all(b",\n  \"points\": [")?;
+
+    let mut ranges = vec![
+        JointRange {
+            lowest: f64::INFINITY,
+            highest: f64::NEG_INFINITY,
+            max_velocity: 0.0,
+            max_acceleration: 0.0,
+        };
+        joints
+    ];
+    let (mut positions, mut velocities, mut accelerations) =
+        (vec![0.0; joints], vec![0.0; joints], vec![0.0; joints]);
+    for k in 0..count {
+        let t = instant(trajectory.start, trajectory.end, trajectory.rate, k, count);
+        write!(csv, "{t}")?;
+        for (j, profile) in trajectory.profiles.iter().enumerate() {
+            let State {
+                position,
+                velocity,
+                acceleration,
+                ..
+            } = profile.state(t);
+            if !(position.is_finite() && velocity.is_finite() && acceleration.is_finite()) {
+                return Err(StreamError::NotFinite { joint: j, time: t });
+            }
+            if let Some(limits) = trajectory.limits.get(j)
+                && !limits.contains(position)
+            {
+                return Err(StreamError::OutOfLimits {
+                    joint: j,
+                    time: t,
+                    value: position,
+                    limits: *limits,
+                });
+            }
+            write!(csv, ",{position},{velocity},{acceleration}")?;
+            positions[j] = position;
+            velocities[j] = velocity;
+            accelerations[j] = acceleration;
+            let r = &mut ranges[j];
+            r.lowest = r.lowest.min(position);
+            r.highest = r.highest.max(position);
+            r.max_velocity = r.max_velocity.max(velocity.abs());
+            r.max_acceleration = r.max_acceleration.max(acceleration.abs());
+        }
+        writeln!(csv)?;
+        json.write_all(if k == 0 { b"\n    " } else { b",\n    " })?;
+        serde_json::to_writer(
+            &mut *json,
+            &JointTrajectoryPoint {
+                positions: &positions,
+                velocities: &velocities,
+                accelerations: &accelerations,
+                effort: &[],
+                time_from_start: Duration::from_seconds(t - trajectory.start),
+            },
+        )
+        .map_err(io::Error::from)?;
+        tick();
     }
+    json.write_all(b"\n  ]\n}\n")?;
+    Ok(SampleSummary {
+        samples: count,
+        span: (trajectory.start, trajectory.end),
+        joints: ranges,
+    })
 }
 
-/// The knot table as CSV: `index`, `time`, the tip position `x`, `y`, `z` (m), its
-/// orientation as a unit quaternion `qw`, `qx`, `qy`, `qz`, the joints (rad) and, for via
-/// points, what the planner did there (`note`).
-#[must_use]
-pub fn knots_csv(names: &[String], knots: &[KnotRow]) -> String {
+/// Writes the knot table as CSV: `index`, `time`, the tip position `x`, `y`, `z` (m), its
+/// orientation as a unit quaternion `qw`, `qx`, `qy`, `qz`, the joints (rad) under their
+/// names and, for via points, what the planner did there (`note`).
+///
+/// # Errors
+/// The writer's.
+pub fn write_knots(out: &mut impl Write, names: &[String], knots: &[KnotRow]) -> io::Result<()> {
     let notes = knots.iter().any(|k| k.note.is_some());
-    let mut out = String::from("index,time,x,y,z,qw,qx,qy,qz");
+    write!(out, "index,time,x,y,z,qw,qx,qy,qz")?;
     for name in names {
-        let _ = write!(out, ",{name}");
+        write!(out, ",{name}")?;
     }
     if notes {
-        out.push_str(",note");
+        write!(out, ",note")?;
     }
-    out.push('\n');
+    writeln!(out)?;
     for (i, k) in knots.iter().enumerate() {
         let q = k.rotation.quaternion();
-        let _ = write!(
+        write!(
             out,
             "{i},{},{},{},{},{},{},{},{}",
             k.time, k.position.x, k.position.y, k.position.z, q.w, q.i, q.j, q.k
-        );
+        )?;
         for v in &k.joints {
-            let _ = write!(out, ",{v}");
+            write!(out, ",{v}")?;
         }
         if notes {
-            let _ = write!(out, ",{}", k.note.as_deref().unwrap_or(""));
+            write!(out, ",{}", k.note.as_deref().unwrap_or(""))?;
         }
-        out.push('\n');
+        writeln!(out)?;
     }
-    out
+    Ok(())
 }
 
-/// Writes `files` (name, contents) into `dir`, all or none: each is written to a temporary
-/// file first; only when every one is written are they renamed into place. A directory that
-/// does not exist is made whole beside its final place and renamed into it.
+/// Output files written under temporary names and put in place together by
+/// [`commit`](Self::commit); dropped without a commit, everything it made is removed.
 ///
-/// # Errors
-/// The path and the I/O error; temporary files are removed.
-pub fn write_all(dir: &Path, files: &[(&str, &[u8])]) -> Result<(), (PathBuf, io::Error)> {
-    let pid = std::process::id();
-    if dir.exists() {
-        if !dir.is_dir() {
+/// - A directory that does not exist is built whole under a hidden name beside it
+///   (`.<name>.<pid>.tmp`), then renamed into place: one step. Parent directories it had to
+///   make are removed again if the commit does not happen.
+/// - Into an existing directory, each file is written as `.<file>.<pid>.tmp`; at the commit
+///   every file it replaces is first set aside, and if any rename fails the set-aside files
+///   are put back. A lock file (`.knotpath.lock`, holding the writer's pid) keeps a second
+///   `knotpath` from writing into the same directory at the same time.
+/// - Hidden temporaries and locks left by a `knotpath` that was killed (its pid no longer
+///   running) are removed when the next one writes there.
+#[derive(Debug)]
+pub struct Staging {
+    dir: PathBuf,
+    place: Place,
+    /// (final name, temporary path) of each file created.
+    files: Vec<(String, PathBuf)>,
+    /// Directories made for the output's parent, deepest first.
+    made_parents: Vec<PathBuf>,
+    committed: bool,
+}
+
+#[derive(Debug)]
+enum Place {
+    /// Into a new directory, built at this temporary path.
+    New(PathBuf),
+    /// Into an existing directory, holding this lock file.
+    Existing(PathBuf),
+}
+
+/// The lock file of an existing output directory.
+pub const LOCK_FILE: &str = ".knotpath.lock";
+
+type WriteResult<T> = Result<T, (PathBuf, io::Error)>;
+
+impl Staging {
+    /// Prepares to write `files` (their names) into `dir`.
+    ///
+    /// # Errors
+    /// The path and the I/O error: `dir` is a file, ends in `.` or `..` while it does not
+    /// exist, cannot be made, or another `knotpath` is writing into it.
+    pub fn begin(dir: &Path, files: &[&str]) -> WriteResult<Self> {
+        let pid = std::process::id();
+        if dir.exists() {
+            if !dir.is_dir() {
+                return Err((
+                    dir.to_path_buf(),
+                    io::Error::new(
+                        io::ErrorKind::AlreadyExists,
+                        "exists and is not a directory",
+                    ),
+                ));
+            }
+            for name in files {
+                let target = dir.join(name);
+                if target.exists() && !target.is_file() {
+                    return Err((
+                        target,
+                        io::Error::new(
+                            io::ErrorKind::AlreadyExists,
+                            "exists and is not a file: it is not replaced",
+                        ),
+                    ));
+                }
+            }
+            remove_stale(dir, |name| {
+                files.iter().any(|f| {
+                    name.strip_prefix('.')
+                        .and_then(|n| n.strip_prefix(f))
+                        .is_some_and(|n| n.starts_with('.'))
+                })
+            });
+            let lock = dir.join(LOCK_FILE);
+            take_lock(&lock, pid)?;
+            return Ok(Self {
+                dir: dir.to_path_buf(),
+                place: Place::Existing(lock),
+                files: Vec::new(),
+                made_parents: Vec::new(),
+                committed: false,
+            });
+        }
+        let Some(stem) = dir.file_name().map(|n| n.to_string_lossy().into_owned()) else {
             return Err((
                 dir.to_path_buf(),
                 io::Error::new(
-                    io::ErrorKind::AlreadyExists,
-                    "exists and is not a directory",
+                    io::ErrorKind::InvalidInput,
+                    "a new output directory must end in a name (not `.` or `..`)",
                 ),
             ));
-        }
-        let temporary: Vec<PathBuf> = files
-            .iter()
-            .map(|(name, _)| dir.join(format!(".{name}.{pid}.tmp")))
-            .collect();
-        let written = files
-            .iter()
-            .zip(&temporary)
-            .try_for_each(|((_, bytes), path)| {
-                fs::write(path, bytes).map_err(|e| (path.clone(), e))
-            });
-        if let Err(e) = written {
-            remove_quietly(&temporary);
-            return Err(e);
-        }
-        for ((name, _), path) in files.iter().zip(&temporary) {
-            let target = dir.join(name);
-            if let Err(e) = fs::rename(path, &target) {
-                remove_quietly(&temporary);
-                return Err((target, e));
-            }
-        }
-        Ok(())
-    } else {
+        };
         let parent = match dir.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        fs::create_dir_all(&parent).map_err(|e| (parent.clone(), e))?;
-        let stem = dir
-            .file_name()
-            .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-        let staging = parent.join(format!(".{stem}.{pid}.tmp"));
-        let result = (|| {
-            fs::create_dir(&staging).map_err(|e| (staging.clone(), e))?;
-            for (name, bytes) in files {
-                let path = staging.join(name);
-                fs::write(&path, bytes).map_err(|e| (path, e))?;
+        let mut made_parents = Vec::new();
+        let mut missing = parent.as_path();
+        while !missing.exists() {
+            made_parents.push(missing.to_path_buf());
+            match missing.parent() {
+                Some(p) if !p.as_os_str().is_empty() => missing = p,
+                _ => break,
             }
-            fs::rename(&staging, dir).map_err(|e| (dir.to_path_buf(), e))
-        })();
-        if result.is_err() {
-            let _ = fs::remove_dir_all(&staging);
         }
-        result
+        let staging = Self {
+            dir: dir.to_path_buf(),
+            place: Place::New(parent.join(format!(".{stem}.{pid}.tmp"))),
+            files: Vec::new(),
+            made_parents,
+            committed: false,
+        };
+        fs::create_dir_all(&parent).map_err(|e| (parent.clone(), e))?;
+        let prefix = format!(".{stem}.");
+        remove_stale(&parent, |name| name.starts_with(&prefix));
+        if let Place::New(temporary) = &staging.place {
+            fs::create_dir(temporary).map_err(|e| (temporary.clone(), e))?;
+        }
+        Ok(staging)
+    }
+
+    /// A new output file `name`, buffered.
+    ///
+    /// # Errors
+    /// The path and the I/O error.
+    pub fn create(&mut self, name: &str) -> WriteResult<BufWriter<File>> {
+        let path = match &self.place {
+            Place::New(temporary) => temporary.join(name),
+            Place::Existing(_) => self.dir.join(format!(".{name}.{}.tmp", std::process::id())),
+        };
+        let file = File::create(&path).map_err(|e| (path.clone(), e))?;
+        self.files.push((name.to_owned(), path));
+        Ok(BufWriter::new(file))
+    }
+
+    /// Puts every file in place, or none.
+    ///
+    /// # Errors
+    /// The path and the I/O error; what was there before is left as it was.
+    pub fn commit(mut self) -> WriteResult<()> {
+        match &self.place {
+            Place::New(temporary) => {
+                fs::rename(temporary, &self.dir).map_err(|e| (self.dir.clone(), e))?;
+            }
+            Place::Existing(_) => {
+                let pid = std::process::id();
+                // (target, set-aside copy of what it replaced, if any) of each file moved in.
+                let mut moved: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
+                let mut outcome = Ok(());
+                for (name, temporary) in &self.files {
+                    let target = self.dir.join(name);
+                    let aside = self.dir.join(format!(".{name}.{pid}.old"));
+                    let had = target.exists();
+                    if had && let Err(e) = fs::rename(&target, &aside) {
+                        outcome = Err((target, e));
+                        break;
+                    }
+                    if let Err(e) = fs::rename(temporary, &target) {
+                        if had {
+                            let _ = fs::rename(&aside, &target);
+                        }
+                        outcome = Err((target, e));
+                        break;
+                    }
+                    moved.push((target, had.then_some(aside)));
+                }
+                if let Err(e) = outcome {
+                    for (target, aside) in moved.iter().rev() {
+                        let _ = fs::remove_file(target);
+                        if let Some(aside) = aside {
+                            let _ = fs::rename(aside, target);
+                        }
+                    }
+                    return Err(e);
+                }
+                for aside in moved.iter().filter_map(|(_, a)| a.as_ref()) {
+                    let _ = fs::remove_file(aside);
+                }
+            }
+        }
+        self.committed = true;
+        Ok(())
     }
 }
 
-fn remove_quietly(paths: &[PathBuf]) {
-    for p in paths {
-        let _ = fs::remove_file(p);
+impl Drop for Staging {
+    fn drop(&mut self) {
+        match &self.place {
+            Place::New(temporary) => {
+                if !self.committed {
+                    let _ = fs::remove_dir_all(temporary);
+                    for dir in &self.made_parents {
+                        let _ = fs::remove_dir(dir);
+                    }
+                }
+            }
+            Place::Existing(lock) => {
+                if !self.committed {
+                    for (_, temporary) in &self.files {
+                        let _ = fs::remove_file(temporary);
+                    }
+                }
+                let _ = fs::remove_file(lock);
+            }
+        }
+    }
+}
+
+/// Takes the lock file of an existing output directory, replacing one whose writer is gone.
+fn take_lock(lock: &Path, pid: u32) -> WriteResult<()> {
+    for _ in 0..2 {
+        match fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(lock)
+        {
+            Ok(mut file) => {
+                return write!(file, "{pid}").map_err(|e| (lock.to_path_buf(), e));
+            }
+            Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {
+                let holder = fs::read_to_string(lock)
+                    .ok()
+                    .and_then(|s| s.trim().parse::<u32>().ok());
+                match holder {
+                    Some(other) if other != pid && !running(other) => {
+                        let _ = fs::remove_file(lock);
+                    }
+                    _ => {
+                        return Err((
+                            lock.to_path_buf(),
+                            io::Error::new(
+                                io::ErrorKind::WouldBlock,
+                                format!(
+                                    "another knotpath (pid {}) is writing into this directory",
+                                    holder.map_or_else(|| "unknown".to_owned(), |p| p.to_string())
+                                ),
+                            ),
+                        ));
+                    }
+                }
+            }
+            Err(e) => return Err((lock.to_path_buf(), e)),
+        }
+    }
+    Err((
+        lock.to_path_buf(),
+        io::Error::new(io::ErrorKind::WouldBlock, "the lock is contended"),
+    ))
+}
+
+/// Whether process `pid` runs (where `/proc` tells; elsewhere assumed running).
+fn running(pid: u32) -> bool {
+    let proc = Path::new("/proc");
+    !proc.is_dir() || proc.join(pid.to_string()).exists()
+}
+
+/// Removes the hidden temporaries (`….<pid>.tmp` or `….<pid>.old`) in `dir` that `selects`
+/// picks and whose writer no longer runs.
+fn remove_stale(dir: &Path, selects: impl Fn(&str) -> bool) {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if !selects(&name) {
+            continue;
+        }
+        let Some(rest) = name
+            .strip_suffix(".tmp")
+            .or_else(|| name.strip_suffix(".old"))
+        else {
+            continue;
+        };
+        let Some(pid) = rest.rsplit('.').next().and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if pid == std::process::id() || running(pid) {
+            continue;
+        }
+        let path = entry.path();
+        let _ = if path.is_dir() {
+            fs::remove_dir_all(&path)
+        } else {
+            fs::remove_file(&path)
+        };
     }
 }
 
@@ -298,21 +631,22 @@ fn remove_quietly(paths: &[PathBuf]) {
 mod tests {
     use super::*;
 
+    fn all(t0: f64, tf: f64, rate: f64) -> Vec<f64> {
+        let n = sample_count(t0, tf, rate);
+        (0..n).map(|k| instant(t0, tf, rate, k, n)).collect()
+    }
+
     #[test]
-    fn instants_end_on_the_end() {
-        assert_eq!(
-            instants(0.0, 1.0, 4.0).unwrap(),
-            vec![0.0, 0.25, 0.5, 0.75, 1.0]
-        );
-        assert_eq!(
-            instants(0.0, 0.9, 4.0).unwrap(),
-            vec![0.0, 0.25, 0.5, 0.75, 0.9]
-        );
-        // 0.01 + 99 × 0.01 rounds just off 1.0: the last instant is the end itself.
-        let t = instants(0.01, 1.0, 100.0).unwrap();
+    fn instants_keep_both_ends() {
+        assert_eq!(all(0.0, 1.0, 4.0), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+        assert_eq!(all(0.0, 0.9, 4.0), vec![0.0, 0.25, 0.5, 0.75, 0.9]);
+        // 0.99 × 100 is 98.99999999999999 in f64: the last regular instant is the end.
+        let t = all(0.01, 1.0, 100.0);
         assert_eq!(t.len(), 100);
-        assert_eq!(t[99], 1.0);
-        assert!(instants(0.0, 1e9, 1e3).is_err());
+        assert_eq!((t[0], t[99]), (0.01, 1.0));
+        // A rate too slow for the span still gives the start and the end.
+        assert_eq!(all(0.0, 1.0, 1e-3), vec![0.0, 1.0]);
+        assert_eq!(sample_count(0.0, 1e9, f64::INFINITY), usize::MAX);
     }
 
     #[test]
@@ -337,23 +671,97 @@ mod tests {
         );
     }
 
-    #[test]
-    fn all_or_nothing_into_a_new_directory() {
-        let root = tempfile::tempdir().unwrap();
-        let dir = root.path().join("a/b");
-        write_all(&dir, &[("x.csv", b"1"), ("y.csv", b"2")]).unwrap();
-        assert_eq!(fs::read(dir.join("y.csv")).unwrap(), b"2");
-        // Into the existing directory again: replaced, no temporary left.
-        write_all(&dir, &[("x.csv", b"3")]).unwrap();
-        assert_eq!(fs::read(dir.join("x.csv")).unwrap(), b"3");
-        let names: Vec<_> = fs::read_dir(&dir)
+    fn names(dir: &Path) -> Vec<String> {
+        let mut n: Vec<_> = fs::read_dir(dir)
             .unwrap()
-            .map(|e| e.unwrap().file_name())
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
-        assert_eq!(names.len(), 2);
-        // A file where the directory should be: refused, nothing written.
+        n.sort();
+        n
+    }
+
+    fn stage(dir: &Path, files: &[(&str, &[u8])]) -> WriteResult<Staging> {
+        let names: Vec<&str> = files.iter().map(|(n, _)| *n).collect();
+        let mut staging = Staging::begin(dir, &names)?;
+        for (name, bytes) in files {
+            let mut w = staging.create(name)?;
+            w.write_all(bytes).unwrap();
+            w.flush().unwrap();
+        }
+        Ok(staging)
+    }
+
+    #[test]
+    fn a_new_directory_appears_whole_or_not_at_all() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("a/b/out");
+        // Dropped without a commit: nothing, not even the parents it made.
+        drop(stage(&dir, &[("x.csv", b"1")]).unwrap());
+        assert!(names(root.path()).is_empty());
+        stage(&dir, &[("x.csv", b"1"), ("y.csv", b"2")])
+            .unwrap()
+            .commit()
+            .unwrap();
+        assert_eq!(names(&dir), ["x.csv", "y.csv"]);
+        assert_eq!(names(&root.path().join("a/b")), ["out"]);
+    }
+
+    #[test]
+    fn an_existing_directory_gets_every_file_or_keeps_the_old_ones() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("out");
+        stage(&dir, &[("x.csv", b"old x"), ("y.csv", b"old y")])
+            .unwrap()
+            .commit()
+            .unwrap();
+        // The second file's rename fails (its temporary is gone): the first is put back.
+        let staging = stage(&dir, &[("x.csv", b"new x"), ("y.csv", b"new y")]).unwrap();
+        fs::remove_file(dir.join(format!(".y.csv.{}.tmp", std::process::id()))).unwrap();
+        assert!(staging.commit().is_err());
+        assert_eq!(fs::read(dir.join("x.csv")).unwrap(), b"old x");
+        assert_eq!(fs::read(dir.join("y.csv")).unwrap(), b"old y");
+        assert_eq!(names(&dir), ["x.csv", "y.csv"]);
+        // Replaced when it can be.
+        stage(&dir, &[("x.csv", b"new x"), ("y.csv", b"new y")])
+            .unwrap()
+            .commit()
+            .unwrap();
+        assert_eq!(fs::read(dir.join("y.csv")).unwrap(), b"new y");
+        assert_eq!(names(&dir), ["x.csv", "y.csv"]);
+        // A directory where an output goes is refused before anything is written.
+        fs::remove_file(dir.join("y.csv")).unwrap();
+        fs::create_dir(dir.join("y.csv")).unwrap();
+        assert!(Staging::begin(&dir, &["x.csv", "y.csv"]).is_err());
+        assert_eq!(fs::read(dir.join("x.csv")).unwrap(), b"new x");
+        assert_eq!(names(&dir), ["x.csv", "y.csv"]);
+    }
+
+    #[test]
+    fn one_writer_at_a_time_and_stale_leftovers_go() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("out");
+        fs::create_dir(&dir).unwrap();
+        let first = Staging::begin(&dir, &["x.csv"]).unwrap();
+        assert!(
+            Staging::begin(&dir, &["x.csv"]).is_err(),
+            "the lock is held"
+        );
+        drop(first);
+        // A lock and a temporary of a writer that is gone (pid 0 is never a user process
+        // in /proc) are removed by the next writer.
+        fs::write(dir.join(LOCK_FILE), "0").unwrap();
+        fs::write(dir.join(".x.csv.0.tmp"), "partial").unwrap();
+        stage(&dir, &[("x.csv", b"1")]).unwrap().commit().unwrap();
+        assert_eq!(names(&dir), ["x.csv"]);
+    }
+
+    #[test]
+    fn a_file_where_the_directory_should_be_is_refused() {
+        let root = tempfile::tempdir().unwrap();
         let file = root.path().join("f");
         fs::write(&file, b"").unwrap();
-        assert!(write_all(&file, &[("x.csv", b"1")]).is_err());
+        assert!(Staging::begin(&file, &["x.csv"]).is_err());
+        assert!(Staging::begin(&root.path().join("new/.."), &["x.csv"]).is_err());
+        assert_eq!(names(root.path()), ["f"]);
     }
 }

@@ -4,7 +4,48 @@
 //! Every table refuses fields it does not know, so a misspelt key is an error rather than a
 //! silently ignored default. Units are SI: metres, seconds, radians, hertz.
 
+use std::fmt;
+use std::marker::PhantomData;
+
 use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+
+/// A TOML array of exactly `N` values: too few or too many is an error at the array (serde's
+/// own fixed-size arrays stop reading after `N` and ignore the rest).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Exactly<T, const N: usize>(pub [T; N]);
+
+impl<'de, T: Deserialize<'de> + Copy + Default, const N: usize> Deserialize<'de> for Exactly<T, N> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Items<T, const N: usize>(PhantomData<T>);
+
+        impl<'de, T: Deserialize<'de> + Copy + Default, const N: usize> Visitor<'de> for Items<T, N> {
+            type Value = Exactly<T, N>;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write!(f, "an array of {N} values")
+            }
+
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+                let mut out = [T::default(); N];
+                let mut given = 0;
+                while let Some(value) = seq.next_element::<T>()? {
+                    if let Some(slot) = out.get_mut(given) {
+                        *slot = value;
+                    }
+                    given += 1;
+                }
+                if given == N {
+                    Ok(Exactly(out))
+                } else {
+                    Err(de::Error::invalid_length(given, &self))
+                }
+            }
+        }
+
+        deserializer.deserialize_seq(Items::<T, N>(PhantomData))
+    }
+}
 
 /// A whole job: the arm, what it should do, and how to plan and export it.
 ///
@@ -69,9 +110,10 @@ pub const ARM_MODELS: [&str; 4] = ["planar-2r", "puma560", "puma560-dh", "sir1"]
 #[serde(deny_unknown_fields)]
 pub struct Planar2RSpec {
     /// Link lengths l1, l2, m.
-    pub lengths: [f64; 2],
-    /// The elbow branch: "up" or "down".
-    pub elbow: ElbowSpec,
+    pub lengths: Exactly<f64, 2>,
+    /// The elbow branch: "up" or "down" (required for a Cartesian path, refused for joint
+    /// waypoints, which fix it themselves).
+    pub elbow: Option<ElbowSpec>,
 }
 
 /// The thesis's PUMA 560.
@@ -84,8 +126,8 @@ pub struct Puma560Spec {
     /// limits.
     #[serde(default)]
     pub one_turn_limits: bool,
-    /// The arm configuration.
-    pub configuration: PumaConfigurationSpec,
+    /// The arm configuration (required for a Cartesian path, refused for joint waypoints).
+    pub configuration: Option<PumaConfigurationSpec>,
 }
 
 /// The classic DH PUMA 560.
@@ -94,8 +136,8 @@ pub struct Puma560Spec {
 pub struct Puma560DhSpec {
     /// The classic DH dimensions (default: the classic set).
     pub dimensions: Option<Puma560DhDimensionSpec>,
-    /// The arm configuration.
-    pub configuration: PumaConfigurationSpec,
+    /// The arm configuration (required for a Cartesian path, refused for joint waypoints).
+    pub configuration: Option<PumaConfigurationSpec>,
 }
 
 /// The SIR-1 arm.
@@ -108,8 +150,8 @@ pub struct Sir1Spec {
     pub a2: f64,
     /// Forearm a3, m.
     pub a3: f64,
-    /// The configuration of a Cartesian path or joint waypoints (an `avoid` path chooses its
-    /// own).
+    /// The configuration (required for a Cartesian path, refused for joint waypoints and for
+    /// an `avoid` path, which chooses its own).
     pub configuration: Option<Sir1ConfigurationSpec>,
 }
 
@@ -134,7 +176,7 @@ pub struct PumaConfigurationSpec {
     /// "no-flip" (k3 = +1) or "flip" (k3 = −1).
     pub wrist: Option<WristSpec>,
     /// The thesis's (k1, k2, k3), each ±1, instead of the names.
-    pub k: Option<[i32; 3]>,
+    pub k: Option<Exactly<i32, 3>>,
 }
 
 /// A shoulder branch.
@@ -250,13 +292,13 @@ pub struct LineSpec {
 #[serde(deny_unknown_fields)]
 pub struct CornersSpec {
     /// The points, m.
-    pub points: Vec<[f64; 3]>,
+    pub points: Vec<Exactly<f64, 3>>,
     /// The time of each point, s.
     pub times: Vec<f64>,
     /// The half-width t′ of each corner, s.
     pub half_width: f64,
     /// The constant orientation, roll-pitch-yaw, rad (default none).
-    pub rpy: Option<[f64; 3]>,
+    pub rpy: Option<Exactly<f64, 3>>,
 }
 
 /// The thesis's cycloid.
@@ -288,16 +330,17 @@ pub struct JointsSpec {
 #[serde(deny_unknown_fields)]
 pub struct AvoidSpec {
     /// The start tip point, m.
-    pub start: [f64; 3],
+    pub start: Exactly<f64, 3>,
     /// The goal tip point, m.
-    pub goal: [f64; 3],
+    pub goal: Exactly<f64, 3>,
     /// Duration, s (default 1).
     pub duration: Option<f64>,
     /// Intervals the straight path is sampled in (default 32).
     pub samples: Option<usize>,
     /// "auto" (default), "around" (mode 1) or "over" (mode 0).
     pub mode: Option<AvoidModeSpec>,
-    /// Clearance kept from the sphere, m (default 5 % of its radius).
+    /// Clearance the adjusted via points keep from the sphere, m (default 5 % of its
+    /// radius); the report gives the clearance certified for the whole trajectory.
     pub margin: Option<f64>,
 }
 
@@ -306,9 +349,9 @@ pub struct AvoidSpec {
 #[serde(deny_unknown_fields)]
 pub struct PoseSpec {
     /// Position, m.
-    pub position: [f64; 3],
+    pub position: Exactly<f64, 3>,
     /// Roll, pitch, yaw about the fixed x, y, z axes, rad (default none).
-    pub rpy: Option<[f64; 3]>,
+    pub rpy: Option<Exactly<f64, 3>>,
 }
 
 /// A time law.
@@ -365,7 +408,7 @@ pub struct ObstacleSpec {
     /// The paper's placement: the sphere's radius, m (the cube inside it).
     pub radius: Option<f64>,
     /// Or the cube itself: its centre, m.
-    pub centre: Option<[f64; 3]>,
+    pub centre: Option<Exactly<f64, 3>>,
     /// Or the cube itself: its edge, m.
     pub edge: Option<f64>,
 }

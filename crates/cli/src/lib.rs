@@ -22,7 +22,6 @@
 //!     [arm]
 //!     model = "planar-2r"
 //!     lengths = [1.0, 1.0]
-//!     elbow = "up"
 //!
 //!     [path]
 //!     kind = "joints"
@@ -47,6 +46,6 @@ pub mod load;
 pub mod plan;
 pub mod progress;
 
-pub use command::{Cli, Command, Rendered, main, render_text, run};
+pub use command::{Cli, Command, OUTPUT_FILES, Rendered, main, render_text, run};
 pub use error::CliError;
 pub use load::{Location, ParseError, parse_job};

@@ -4,9 +4,9 @@
 use std::fmt::Write as _;
 
 use knotpath::avoidance::{Adjustment, plan_points};
-use knotpath::cartesian::{CartesianPath, TaskTarget};
+use knotpath::cartesian::{CartesianError, CartesianPath, TaskTarget, segment_by_curvature};
 use knotpath::kinematics::{Arm, Planar2R};
-use knotpath::pipeline::Pipeline;
+use knotpath::pipeline::{Pipeline, PipelineError};
 use knotpath::profiles::Profile;
 use knotpath::tracking::{StepperMotor, TrackingSettings, track};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
@@ -120,12 +120,18 @@ fn failure(stage: &'static str, e: impl std::fmt::Display) -> PlanError {
 /// A [`FieldError`] on `path` saying where the arm cannot reach.
 pub fn check_reach(request: &Request) -> Result<(), FieldError> {
     match &request.motion {
-        Motion::Cartesian(c) => match &request.arm {
-            BuiltArm::Planar2R(a, k) => reach(a, *k, &*c.path),
-            BuiltArm::Puma560(a, k) => reach(a, *k, &*c.path),
-            BuiltArm::Puma560Dh(a, k) => reach(a, *k, &*c.path),
-            BuiltArm::Sir1(a, k) => reach(a, *k, &*c.path),
-        },
+        Motion::Cartesian(c) => {
+            // The segmentation needs the curvature on its grid (a stationary point there, such
+            // as the cycloid's cusp at t = 0, leaves it undefined).
+            segment_by_curvature(&*c.path, c.tolerances.curvature, c.settings.divisor)
+                .map_err(|e| FieldError::new("path", e))?;
+            match &request.arm {
+                BuiltArm::Planar2R(a, k) => reach(a, *k, &*c.path),
+                BuiltArm::Puma560(a, k) => reach(a, *k, &*c.path),
+                BuiltArm::Puma560Dh(a, k) => reach(a, *k, &*c.path),
+                BuiltArm::Sir1(a, k) => reach(a, *k, &*c.path),
+            }
+        }
         Motion::Avoid(request_avoid) => match &request.arm {
             BuiltArm::Sir1(arm, _) => {
                 for (field, point) in [
@@ -230,7 +236,18 @@ where
     if let Some((motors, settings)) = tracking {
         pipeline = pipeline.motors(motors, *settings);
     }
-    let plan = pipeline.plan().map_err(|e| failure("the pipeline", e))?;
+    let plan = pipeline.plan().map_err(|e| match e {
+        // The path, not the planner: the arm cannot follow it (between the reach check's
+        // instants), or it stops where it must move.
+        PipelineError::Cartesian(
+            e @ (CartesianError::Kinematics { .. }
+            | CartesianError::JointJump { .. }
+            | CartesianError::Stationary { .. }
+            | CartesianError::NonFinitePath { .. }
+            | CartesianError::OffPlane { .. }),
+        ) => PlanError::Field(FieldError::new("path", e)),
+        e => failure("the pipeline", e),
+    })?;
     let knots = plan
         .knots
         .iter()

@@ -25,13 +25,25 @@ position = 5e-4
 /// A valid joint-space job on the PUMA 560.
 const JOINTS: &str = r#"[arm]
 model = "puma560"
-configuration = { k = [-1, 1, 1] }
 
 [path]
 kind = "joints"
 times = [0.0, 1.0, 2.0]
 waypoints = [[0, 0, 0, 0, 0, 0], [0.1, 0.1, 0.1, 0.1, 0.1, 0.1], [0.2, 0, 0, 0, 0, 0]]
 law = { kind = "cycloid" }
+"#;
+
+/// A valid Cartesian job on the PUMA 560 (the thesis's case).
+const CYCLOID: &str = r#"[arm]
+model = "puma560"
+one_turn_limits = true
+configuration = { k = [-1, 1, -1] }
+
+[path]
+kind = "thesis-cycloid"
+
+[tolerances]
+position = 1e-5
 "#;
 
 /// A valid avoidance job (the paper's Example 1).
@@ -100,7 +112,7 @@ fn replace(job: &str, from: &str, to: &str) -> String {
 
 #[test]
 fn the_base_jobs_are_valid() {
-    for job in [LINE, JOINTS, AVOID] {
+    for job in [LINE, JOINTS, AVOID, CYCLOID] {
         let dir = tempfile::tempdir().unwrap();
         std::fs::write(dir.path().join("job.toml"), job).unwrap();
         let run = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
@@ -336,15 +348,31 @@ fn inconsistent_jobs_are_refused() {
     );
     invalid(
         &format!("{LINE}\n[output]\nrate = 0\n"),
-        &["invalid field `output.rate`", "above 0, got 0"],
+        &[
+            "invalid field `output.rate`",
+            "above 0 and at most 1000000 Hz, got 0",
+        ],
     );
     invalid(
         &format!("{LINE}\n[output]\nrate = 1e9\n"),
-        &["invalid field `output.rate`", "samples"],
+        &[
+            "invalid field `output.rate`",
+            "at most 1000000 Hz, got 1000000000",
+        ],
     );
     invalid(
-        &replace(JOINTS, "k = [-1, 1, 1]", "k = [-1, 2, 1]"),
-        &["invalid field `arm.configuration.k`"],
+        &format!("{LINE}\n[output]\nrate = 2e5\n"),
+        &[
+            "invalid field `output.rate`",
+            "2000001 samples, more than 1000000",
+        ],
+    );
+    invalid(
+        &replace(CYCLOID, "k = [-1, 1, -1]", "k = [-1, 2, 1]"),
+        &[
+            "invalid field `arm.configuration.k`",
+            "must be +1 or -1, got 2",
+        ],
     );
     invalid(
         &replace(JOINTS, "[0.1, 0.1, 0.1, 0.1, 0.1, 0.1]", "[0.1, 0.1]"),
@@ -381,7 +409,7 @@ fn inconsistent_jobs_are_refused() {
         &replace(
             AVOID,
             "model = \"sir1\"\nd1 = 1.0\na2 = 3.0\na3 = 2.0",
-            "model = \"planar-2r\"\nlengths = [3.0, 2.0]\nelbow = \"up\"",
+            "model = \"planar-2r\"\nlengths = [3.0, 2.0]",
         ),
         &["invalid field `path.kind`", "SIR-1 arm only"],
     );
@@ -460,4 +488,208 @@ fn a_failed_plan_leaves_an_earlier_output_untouched() {
         std::fs::read_dir(dir.path().join("out")).unwrap().count(),
         4
     );
+}
+
+/// A corner path (the slides' Example 362) for a 2R arm with unit links.
+const CORNERS: &str = r#"[arm]
+model = "planar-2r"
+lengths = [1.0, 1.0]
+elbow = "up"
+
+[path]
+kind = "corners"
+points = [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]]
+times = [0.0, 1.0, 2.0]
+half_width = 0.1
+
+[tolerances]
+position = 1e-3
+"#;
+
+#[test]
+fn arrays_must_have_their_length() {
+    invalid(
+        &replace(
+            LINE,
+            "lengths = [0.25, 0.25]",
+            "lengths = [0.25, 0.25, 1.0]",
+        ),
+        &[
+            "invalid field `arm.lengths` at line 3, column 11",
+            "invalid length 3, expected an array of 2 values",
+        ],
+    );
+    invalid(
+        &replace(
+            LINE,
+            "[-0.028188, 0.37782549744, 0.0]",
+            "[-0.028188, 0.37782549744, 0.0, 5.0]",
+        ),
+        &["invalid field `path.end.position`", "invalid length 4"],
+    );
+    invalid(
+        &replace(CYCLOID, "k = [-1, 1, -1]", "k = [-1, 1, -1, 7]"),
+        &["invalid field `arm.configuration.k`", "invalid length 4"],
+    );
+}
+
+#[test]
+fn configurations_are_required_where_used_and_refused_where_not() {
+    invalid(
+        &replace(LINE, "elbow = \"down\"\n", ""),
+        &["invalid field `arm.elbow`", "missing: a Cartesian path"],
+    );
+    invalid(
+        &replace(
+            JOINTS,
+            "model = \"puma560\"",
+            "model = \"puma560\"\nconfiguration = { k = [1, 1, 1] }",
+        ),
+        &["invalid field `arm.configuration`", "not used"],
+    );
+    invalid(
+        &replace(
+            AVOID,
+            "a3 = 2.0",
+            "a3 = 2.0\nconfiguration = { facing = \"front\", elbow = \"up\" }",
+        ),
+        &["invalid field `arm.configuration`", "not used"],
+    );
+}
+
+#[test]
+fn values_are_refused_by_their_own_field() {
+    invalid(
+        &replace(
+            JOINTS,
+            "times = [0.0, 1.0, 2.0]",
+            "times = [0.0, 1e-140, 2.0]",
+        ),
+        &["invalid field `path.times[1]`", "at least 0.000001 s"],
+    );
+    invalid(
+        &replace(LINE, "duration = 10.0", "duration = 1e308"),
+        &[
+            "invalid field `path.law.duration`",
+            "from 0.000001 to 1000000 s",
+        ],
+    );
+    invalid(
+        &replace(CORNERS, "half_width = 0.1", "half_width = 0.0"),
+        &["invalid field `path.half_width`", "above 0"],
+    );
+    invalid(
+        &replace(CORNERS, "[1.0, 1.0, 0.0], [0.0", "[1.0, 1.0, inf], [0.0"),
+        &["invalid field `path.points[1][2]`", "got inf"],
+    );
+    invalid(
+        &replace(AVOID, "d1 = 1.0", "d1 = -1.0"),
+        &["invalid field `arm.d1`", "got -1"],
+    );
+    invalid(
+        &replace(AVOID, "radius = 2.0", "radius = 0.0"),
+        &["invalid field `obstacle.radius`", "got 0"],
+    );
+    invalid(
+        &replace(AVOID, "distance = 4.0", "distance = 1e308"),
+        &["invalid field `obstacle.distance`", "at most 1000000 m"],
+    );
+    invalid(
+        &replace(AVOID, "distance = 4.0", "distance = 1.5"),
+        &["invalid field `obstacle`", "reaches the arm's base axis"],
+    );
+    invalid(
+        &replace(
+            AVOID,
+            "goal = [0.0, -3.0, 1.0]",
+            "goal = [0.0, -3.0, 1.0]\nsamples = 1000000",
+        ),
+        &["invalid field `path.samples`", "from 2 to 16384"],
+    );
+    invalid(
+        &format!("{CYCLOID}\n[tracking]\npreset = \"thesis\"\nstep_period = 1e-6\n"),
+        &[
+            "invalid field `tracking.step_period`",
+            "shorter than joint 1's shortest pulse",
+        ],
+    );
+    invalid(
+        &format!("{CYCLOID}\n[tracking]\npreset = \"thesis\"\nsettle_time = 1e5\n"),
+        &[
+            "invalid field `tracking`",
+            "step times, more than the limit",
+        ],
+    );
+    invalid(
+        &format!("{LINE}\n[output]\njoint_names = [\"time\", \"elbow\"]\n"),
+        &[
+            "invalid field `output.joint_names[0]`",
+            "a column of the knot table",
+        ],
+    );
+    invalid(
+        &format!("name = \"{}\"\n{LINE}", "a".repeat(65)),
+        &["invalid field `name`", "1 to 64 letters"],
+    );
+}
+
+#[test]
+fn paths_that_stop_where_they_must_move_are_refused_by_check() {
+    // The cycloid's cusp at t = 0: its curvature is undefined where the segmentation starts.
+    invalid(
+        &replace(
+            CYCLOID,
+            "kind = \"thesis-cycloid\"",
+            "kind = \"thesis-cycloid\"\nstart_time = 0.0",
+        ),
+        &["invalid field `path`", "stationary at t = 0"],
+    );
+}
+
+#[test]
+fn trajectories_are_checked_against_the_joint_limits() {
+    // Via-point cubics overshoot between close waypoints: joint 5 of the PUMA 560 passes its
+    // 100° limit though every waypoint is inside it.
+    let job = replace(
+        &replace(
+            JOINTS,
+            "times = [0.0, 1.0, 2.0]\nwaypoints = [[0, 0, 0, 0, 0, 0], [0.1, 0.1, 0.1, 0.1, 0.1, 0.1], [0.2, 0, 0, 0, 0, 0]]",
+            "times = [0.0, 0.1, 2.0]\nwaypoints = [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 1.5, 0], [0, 0, 0, 0, 1.7, 0]]",
+        ),
+        "kind = \"cycloid\"",
+        "kind = \"via-cubic\"",
+    );
+    let out = fails(&job);
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
+    assert_eq!(out.check_code, Some(0), "check does not plan");
+    assert!(out.stderr.contains("joint 5 reaches"), "{}", out.stderr);
+    assert!(out.stderr.contains("outside its limits"), "{}", out.stderr);
+}
+
+#[test]
+fn a_job_file_whose_name_makes_no_job_name_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("...toml"), LINE).unwrap();
+    let run = knotpath_in(dir.path(), &["plan", "...toml"]);
+    assert_eq!(run.code, Some(3), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("invalid field `name`: missing"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn an_output_directory_must_end_in_a_name() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("job.toml"), LINE).unwrap();
+    let run = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "a/b/.."]);
+    assert_eq!(run.code, Some(5), "{}", run.stderr);
+    assert!(run.stderr.contains("must end in a name"), "{}", run.stderr);
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, ["job.toml"]);
 }

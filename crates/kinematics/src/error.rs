@@ -30,9 +30,9 @@ pub enum KinematicsError {
     },
 
     /// A joint's lower limit is above its upper limit (or one is NaN).
-    #[error("joint {joint}: lower limit {lower} is above upper limit {upper}")]
+    #[error("joint {}: lower limit {lower} is above upper limit {upper}", joint + 1)]
     InvalidLimits {
-        /// Joint index, from 0.
+        /// Joint index, from 0 (messages count joints from 1).
         joint: usize,
         /// The lower limit given.
         lower: f64,

@@ -128,7 +128,7 @@ pub enum ProfileError {
     },
 
     /// The profiles of a multi-joint motion do not share one time interval.
-    #[error("joint {joint} runs over [{t0}, {tf}], not the common [{common_t0}, {common_tf}]")]
+    #[error("joint {} runs over [{t0}, {tf}], not the common [{common_t0}, {common_tf}]", joint + 1)]
     IntervalMismatch {
         /// Joint index.
         joint: usize,

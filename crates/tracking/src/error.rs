@@ -45,10 +45,11 @@ pub enum TrackingError {
     /// A profile's position is too far from zero to count in steps exactly (beyond 2⁵³
     /// steps).
     #[error(
-        "joint {joint}'s profile is at {position} rad at t = {time} s, {steps} steps: beyond the 2^53 steps that count exactly"
+        "joint {}'s profile is at {position} rad at t = {time} s, {steps} steps: beyond the 2^53 steps that count exactly",
+        joint + 1
     )]
     OutOfRange {
-        /// The joint (0-based).
+        /// The joint, from 0 (messages count joints from 1).
         joint: usize,
         /// The time, s.
         time: f64,
@@ -82,14 +83,15 @@ pub enum TrackingError {
     /// The step period is shorter than a motor's shortest pulse interval, so even one pulse per
     /// step time would exceed its maximum pulse rate.
     #[error(
-        "step period {period} s is shorter than joint {joint}'s shortest pulse interval {minimum} s (1 / maximum pulse rate)"
+        "step period {period} s is shorter than joint {}'s shortest pulse interval {minimum} s (1 / maximum pulse rate)",
+        joint + 1
     )]
     StepPeriodTooShort {
         /// The step period asked for.
         period: f64,
         /// 1 / the motor's maximum pulse rate.
         minimum: f64,
-        /// The joint (0-based) whose motor sets the minimum.
+        /// The joint, from 0 (messages count from 1), whose motor sets the minimum.
         joint: usize,
     },
     /// The trajectory and the settle time together last no time at all.
@@ -115,9 +117,9 @@ pub enum TrackingError {
         limit: u64,
     },
     /// A profile gave a NaN or infinite position, or a non-finite start or end time.
-    #[error("joint {joint}'s profile is not finite at t = {time} s (value {value})")]
+    #[error("joint {}'s profile is not finite at t = {time} s (value {value})", joint + 1)]
     NonFiniteProfile {
-        /// The joint (0-based).
+        /// The joint, from 0 (messages count joints from 1).
         joint: usize,
         /// The time asked, s.
         time: f64,

@@ -50,4 +50,4 @@ pub use motor::StepperMotor;
 pub use report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking};
 pub use step::{Limit, choose_step};
 pub use table_iv::{PUMA560_GEAR_RATIOS, thesis_motors};
-pub use tracker::{MAX_STEP_TIMES, MotorStart, TrackingSettings, track};
+pub use tracker::{MAX_STEP_TIMES, MotorStart, TrackingSettings, check_settings, track};

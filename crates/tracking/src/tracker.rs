@@ -142,12 +142,74 @@ pub fn track<P: Profile>(
     })
 }
 
+/// Checks that [`track`] can take `motors` (one per joint, in joint order) with `settings`
+/// over the span [`start`, `end`] of the profiles: every check of its input but the profiles
+/// themselves (the step period against each motor's pulse rate, the settle time, the number
+/// of step times, their spacing in f64). For a caller that validates a request before it has
+/// the profiles.
+///
+/// # Errors
+/// As [`track`], for everything but the profiles' values.
+///
+/// ```
+/// use knotpath_tracking::{TrackingError, TrackingSettings, check_settings, thesis_motors};
+/// let too_short = TrackingSettings { step_period: Some(1e-6), ..TrackingSettings::default() };
+/// let e = check_settings(&thesis_motors(), &too_short, 0.0, 1.0).unwrap_err();
+/// assert!(matches!(e, TrackingError::StepPeriodTooShort { .. }));
+/// assert!(check_settings(&thesis_motors(), &TrackingSettings::default(), 0.0, 1.0).is_ok());
+/// ```
+pub fn check_settings(
+    motors: &[StepperMotor],
+    settings: &TrackingSettings,
+    start: f64,
+    end: f64,
+) -> Result<(), TrackingError> {
+    if motors.is_empty() {
+        return Err(TrackingError::NoJoints);
+    }
+    for time in [start, end] {
+        if !time.is_finite() {
+            return Err(TrackingError::NonFinite {
+                what: "tracked span end (s)",
+                value: time,
+            });
+        }
+    }
+    grid_for(motors, settings, start, end).map(|_| ())
+}
+
 /// The common step times of `profiles` and each motor's pulses per step time, from the
 /// settings; every check of [`track`]'s input but the profiles' values.
 fn step_times_for<P: Profile>(
     profiles: &[P],
     motors: &[StepperMotor],
     settings: &TrackingSettings,
+) -> Result<(Grid, Vec<u32>), TrackingError> {
+    let mut start = f64::INFINITY;
+    let mut end = f64::NEG_INFINITY;
+    for (joint, profile) in profiles.iter().enumerate() {
+        for time in [profile.start_time(), profile.end_time()] {
+            if !time.is_finite() {
+                return Err(TrackingError::NonFiniteProfile {
+                    joint,
+                    time,
+                    value: time,
+                });
+            }
+        }
+        start = start.min(profile.start_time());
+        end = end.max(profile.end_time());
+    }
+    grid_for(motors, settings, start, end)
+}
+
+/// The step times over [`start`, `end`] plus the settle time, and each motor's pulses per
+/// step time.
+fn grid_for(
+    motors: &[StepperMotor],
+    settings: &TrackingSettings,
+    start: f64,
+    end: f64,
 ) -> Result<(Grid, Vec<u32>), TrackingError> {
     let period = match settings.step_period {
         Some(p) => positive("step period (s)", p)?,
@@ -172,21 +234,6 @@ fn step_times_for<P: Profile>(
         }
         max_pulses.push(room);
     }
-    let mut start = f64::INFINITY;
-    let mut end = f64::NEG_INFINITY;
-    for (joint, profile) in profiles.iter().enumerate() {
-        for time in [profile.start_time(), profile.end_time()] {
-            if !time.is_finite() {
-                return Err(TrackingError::NonFiniteProfile {
-                    joint,
-                    time,
-                    value: time,
-                });
-            }
-        }
-        start = start.min(profile.start_time());
-        end = end.max(profile.end_time());
-    }
     let span = end + settle - start;
     if span.is_nan() || span <= 0.0 {
         return Err(TrackingError::EmptySpan { span });
@@ -194,12 +241,12 @@ fn step_times_for<P: Profile>(
     // Intervals, at least one; the 1e-9 keeps a span that is a whole number of periods from
     // gaining one.
     let intervals = (span / period - 1e-9).ceil().max(1.0);
-    let step_times = (intervals + 1.0) * profiles.len() as f64;
+    let step_times = (intervals + 1.0) * motors.len() as f64;
     if step_times > MAX_STEP_TIMES as f64 {
         return Err(TrackingError::TooManySteps {
             span,
             period,
-            joints: profiles.len(),
+            joints: motors.len(),
             step_times,
             limit: MAX_STEP_TIMES,
         });

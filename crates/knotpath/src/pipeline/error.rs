@@ -12,9 +12,9 @@ pub enum PipelineError {
     #[error("Cartesian approximation: {0}")]
     Cartesian(#[from] CartesianError),
     /// A joint's spline could not be built.
-    #[error("spline of joint {joint}: {source}")]
+    #[error("spline of joint {}: {source}", joint + 1)]
     Spline {
-        /// Joint index, from 0.
+        /// Joint index, from 0 (messages count joints from 1).
         joint: usize,
         /// What the splines crate said.
         source: SplineError,
@@ -28,11 +28,11 @@ pub enum PipelineError {
         given: usize,
     },
     /// `EndStates::Path` could not take the path's joint motion at an end.
-    #[error("the path's joint motion at its {end} (joint {joint}): {reason}")]
+    #[error("the path's joint motion at its {end} (joint {}): {reason}", joint + 1)]
     EndState {
         /// Which end.
         end: super::PathEnd,
-        /// Joint index, from 0.
+        /// Joint index, from 0 (messages count joints from 1).
         joint: usize,
         /// What went wrong.
         reason: super::EndStateFailure,
