@@ -22,8 +22,8 @@ pub const KNOTS_CSV: &str = "knots.csv";
 pub const REPORT_TXT: &str = "report.txt";
 
 /// How many instants [`instant`] numbers over [`t0`, `tf`] at `rate`: t0 + k/rate while it
-/// falls before tf by more than a millionth of a period, then tf itself; always the start and
-/// the end when tf > t0. Saturates at `usize::MAX` for an absurd span.
+/// falls before tf by more than a millionth of a period and more than 2 ns, then tf itself;
+/// always the start and the end when tf > t0. Saturates at `usize::MAX` for an absurd span.
 #[must_use]
 pub fn sample_count(t0: f64, tf: f64, rate: f64) -> usize {
     let span = (tf - t0) * rate;
@@ -39,7 +39,10 @@ pub fn sample_count(t0: f64, tf: f64, rate: f64) -> usize {
     }
     // Truncation is exact: 0 ≤ whole < 1e15 < 2^53.
     let steps = whole as usize;
-    let regular = if span - whole <= 1e-6 {
+    // The last regular instant is taken as tf when it falls within a millionth of a period
+    // or within 2 ns of it (so that the nanosecond times stay distinct).
+    let rest = span - whole;
+    let regular = if rest <= 1e-6 || rest / rate < 2e-9 {
         steps
     } else {
         steps + 1
@@ -647,6 +650,11 @@ mod tests {
         // A rate too slow for the span still gives the start and the end.
         assert_eq!(all(0.0, 1.0, 1e-3), vec![0.0, 1.0]);
         assert_eq!(sample_count(0.0, 1e9, f64::INFINITY), usize::MAX);
+        // 1 MHz over 10.000001 µs: the regular instant at 10 µs is 1 ps before the end, so
+        // it is the end.
+        let t = all(0.0, 1.0000001e-5, 1e6);
+        assert_eq!(t.len(), 11);
+        assert_eq!(t[10], 1.0000001e-5);
     }
 
     #[test]

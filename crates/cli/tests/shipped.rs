@@ -129,6 +129,15 @@ fn every_shipped_job_checks_and_plans_with_all_four_outputs() {
             );
         }
         assert_eq!(json["header"]["frame_id"], "");
+        // ROS wants time_from_start strictly increasing.
+        let nanoseconds: Vec<u64> = points
+            .iter()
+            .map(|p| {
+                let d = &p["time_from_start"];
+                d["sec"].as_u64().unwrap() * 1_000_000_000 + d["nanosec"].as_u64().unwrap()
+            })
+            .collect();
+        assert!(nanoseconds.windows(2).all(|w| w[0] < w[1]), "{name}");
     }
 }
 
