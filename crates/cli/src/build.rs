@@ -125,6 +125,13 @@ impl BuiltArm {
         }
     }
 
+    /// Whether the arm reaches orientations as well as positions (the PUMA 560); the 2R and
+    /// the SIR-1 reach positions only.
+    #[must_use]
+    pub fn oriented(&self) -> bool {
+        matches!(self, Self::Puma560(..) | Self::Puma560Dh(..))
+    }
+
     /// The model's name in a job.
     #[must_use]
     pub fn model(&self) -> &'static str {
@@ -240,6 +247,9 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
         PathSpec::Line(_) | PathSpec::Corners(_) | PathSpec::ThesisCycloid(_)
     );
     let arm = build_arm(&job.arm, configured)?;
+    if !arm.oriented() {
+        position_only(job, arm.model())?;
+    }
     let joints = arm.joints();
     let (path_kind, motion) = match &job.path {
         PathSpec::Line(line) => (
@@ -677,7 +687,7 @@ fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
             ));
         }
     };
-    let t0 = finite(
+    let t0 = instant(
         &format!("{field}.start_time"),
         law.start_time.unwrap_or(0.0),
     )?;
@@ -706,6 +716,16 @@ fn build_corners(spec: &CornersSpec) -> Result<Box<dyn CartesianPath>, FieldErro
         .enumerate()
         .map(|(i, p)| point(&format!("path.points[{i}]"), p))
         .collect::<Result<Vec<_>, _>>()?;
+    if spec.times.len() != spec.points.len() {
+        return Err(FieldError::new(
+            "path.times",
+            format!(
+                "{} times for {} points: one time per point",
+                spec.times.len(),
+                spec.points.len()
+            ),
+        ));
+    }
     increasing("path.times", &spec.times)?;
     if spec.half_width.is_nan() || spec.half_width <= 0.0 || spec.half_width > MAX_TIME {
         return Err(FieldError::new(
@@ -742,6 +762,37 @@ fn build_cycloid(spec: &ThesisCycloidSpec) -> Result<Box<dyn CartesianPath>, Fie
     let path =
         ThesisCycloid::with_scale(scale, start, end).map_err(|e| FieldError::new("path", e))?;
     Ok(Box::new(path))
+}
+
+/// Refuses orientations given to an arm that reaches positions only.
+fn position_only(job: &Job, model: &str) -> Result<(), FieldError> {
+    let mut given = Vec::new();
+    match &job.path {
+        PathSpec::Line(l) => {
+            if l.start.rpy.is_some() {
+                given.push("path.start.rpy");
+            }
+            if l.end.rpy.is_some() {
+                given.push("path.end.rpy");
+            }
+        }
+        PathSpec::Corners(c) if c.rpy.is_some() => given.push("path.rpy"),
+        _ => {}
+    }
+    if job
+        .tolerances
+        .as_ref()
+        .is_some_and(|t| t.orientation.is_some())
+    {
+        given.push("tolerances.orientation");
+    }
+    match given.first() {
+        Some(field) => Err(FieldError::new(
+            *field,
+            format!("the {model} arm reaches positions only: an orientation is not followed"),
+        )),
+        None => Ok(()),
+    }
 }
 
 /// Refuses the Cartesian stage's tables on a path kind that has no Cartesian stage.
@@ -1061,6 +1112,17 @@ fn build_tracking(
             list.iter()
                 .enumerate()
                 .map(|(i, m)| {
+                    let field = |name: &str| format!("tracking.motor[{i}].{name}");
+                    if m.steps_per_revolution == 0 {
+                        return Err(FieldError::new(
+                            field("steps_per_revolution"),
+                            "must be at least 1, got 0",
+                        ));
+                    }
+                    positive(&field("max_speed"), m.max_speed)?;
+                    positive(&field("max_acceleration"), m.max_acceleration)?;
+                    positive(&field("max_pulse_rate"), m.max_pulse_rate)?;
+                    positive(&field("gear_ratio"), m.gear_ratio.unwrap_or(1.0))?;
                     StepperMotor::new(
                         m.steps_per_revolution,
                         m.max_speed,

@@ -294,14 +294,15 @@ fn render<W: std::io::Write>(
     let streamed = stream_trajectory(&trajectory, &mut csv, &mut json, || stage.tick());
     stage.finish();
     let summary = streamed.map_err(|e| match e {
-        StreamError::Io(source) => CliError::Write {
-            path: dir.join(TRAJECTORY_CSV),
+        StreamError::Io { file, source } => CliError::Write {
+            path: dir.join(file),
             source,
         },
         other => CliError::Plan {
             path: path.to_path_buf(),
             source: PlanFailure {
                 stage: "the trajectory's check",
+                field: None,
                 message: other.to_string(),
             },
         },

@@ -60,18 +60,6 @@ pub enum CliError {
         /// The I/O error.
         source: io::Error,
     },
-    /// The output would hold too many samples.
-    #[error(
-        "{path}: invalid field `output.rate`: {samples} samples over the trajectory, more than {max}"
-    )]
-    TooManySamples {
-        /// The job file.
-        path: PathBuf,
-        /// Samples the rate asks for.
-        samples: usize,
-        /// The most allowed.
-        max: usize,
-    },
     /// No shipped job has the name.
     #[error("no shipped job is named {name:?}; `knotpath examples` lists them")]
     UnknownExample {
@@ -85,10 +73,7 @@ impl CliError {
     #[must_use]
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Read { .. }
-            | Self::Parse { .. }
-            | Self::Field { .. }
-            | Self::TooManySamples { .. } => EXIT_INVALID_JOB,
+            Self::Read { .. } | Self::Parse { .. } | Self::Field { .. } => EXIT_INVALID_JOB,
             Self::UnknownExample { .. } => EXIT_USAGE,
             Self::Plan { .. } => EXIT_PLAN_FAILED,
             Self::Write { .. } => EXIT_WRITE_FAILED,

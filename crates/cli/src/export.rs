@@ -149,11 +149,20 @@ pub struct SampleSummary {
     pub joints: Vec<JointRange>,
 }
 
+/// How far past a joint limit a sample may be and still pass, rad: the rounding of a law
+/// that ends exactly on the limit (a quintic to π on a one-turn joint ends 4e-16 past it).
+pub const LIMIT_SLACK: f64 = 1e-9;
+
 /// Why a trajectory could not be exported.
 #[derive(Debug)]
 pub enum StreamError {
-    /// Writing failed.
-    Io(io::Error),
+    /// Writing a file failed.
+    Io {
+        /// Which file.
+        file: &'static str,
+        /// The error.
+        source: io::Error,
+    },
     /// A sample is NaN or infinite.
     NotFinite {
         /// Joint, from 0.
@@ -177,7 +186,7 @@ pub enum StreamError {
 impl std::fmt::Display for StreamError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Io(e) => e.fmt(f),
+            Self::Io { file, source } => write!(f, "{file}: {source}"),
             Self::NotFinite { joint, time } => write!(
                 f,
                 "joint {}'s trajectory is not finite at t = {time} s",
@@ -199,14 +208,9 @@ impl std::fmt::Display for StreamError {
     }
 }
 
-impl From<io::Error> for StreamError {
-    fn from(e: io::Error) -> Self {
-        Self::Io(e)
-    }
-}
-
 /// Samples the trajectory at its instants and writes each sample at once, as a CSV row and
-/// a JSON point; refuses a sample that is not finite or outside the joint limits. `tick` is
+/// a JSON point; refuses a sample that is not finite or outside the joint limits (by more
+/// than [`LIMIT_SLACK`]). `tick` is
 /// called once per sample (for progress). Nothing is held but one sample.
 ///
 /// The CSV: `time`, then `<joint>_q`, `<joint>_qdot`, `<joint>_qddot` for each joint (s, rad,
@@ -221,25 +225,35 @@ pub fn stream_trajectory(
     json: &mut impl Write,
     mut tick: impl FnMut(),
 ) -> Result<SampleSummary, StreamError> {
+    use std::fmt::Write as _;
+    let to_csv = |source| StreamError::Io {
+        file: TRAJECTORY_CSV,
+        source,
+    };
+    let to_json = |source| StreamError::Io {
+        file: TRAJECTORY_JSON,
+        source,
+    };
     let joints = trajectory.profiles.len();
     let count = sample_count(trajectory.start, trajectory.end, trajectory.rate);
-    write!(csv, "time")?;
+    // Each row and point is formatted into a reused buffer (which cannot fail), then written.
+    let mut row = String::from("time");
     for name in trajectory.names {
-        write!(csv, ",{name}_q,{name}_qdot,{name}_qddot")?;
+        let _ = write!(row, ",{name}_q,{name}_qdot,{name}_qddot");
     }
-    writeln!(csv)?;
-    json.write_all(b"{\n  \"header\": ")?;
-    serde_json::to_writer(
-        &mut *json,
-        &Header {
-            stamp: Duration { sec: 0, nanosec: 0 },
-            frame_id: String::new(),
-        },
-    )
-    .map_err(io::Error::from)?;
-    json.write_all(b",\n  \"joint_names\": ")?;
-    serde_json::to_writer(&mut *json, trajectory.names).map_err(io::Error::from)?;
-    json.write_all(b",\n  \"points\": [")?;
+    row.push('\n');
+    csv.write_all(row.as_bytes()).map_err(to_csv)?;
+    let mut point = Vec::new();
+    point.extend_from_slice(b"{\n  \"header\": ");
+    let header = Header {
+        stamp: Duration { sec: 0, nanosec: 0 },
+        frame_id: String::new(),
+    };
+    serde_json::to_writer(&mut point, &header).map_err(|e| to_json(e.into()))?;
+    point.extend_from_slice(b",\n  \"joint_names\": ");
+    serde_json::to_writer(&mut point, trajectory.names).map_err(|e| to_json(e.into()))?;
+    point.extend_from_slice(b",\n  \"points\": [");
+    json.write_all(&point).map_err(to_json)?;
 
     let mut ranges = vec![
         JointRange {
@@ -254,7 +268,8 @@ pub fn stream_trajectory(
         (vec![0.0; joints], vec![0.0; joints], vec![0.0; joints]);
     for k in 0..count {
         let t = instant(trajectory.start, trajectory.end, trajectory.rate, k, count);
-        write!(csv, "{t}")?;
+        row.clear();
+        let _ = write!(row, "{t}");
         for (j, profile) in trajectory.profiles.iter().enumerate() {
             let State {
                 position,
@@ -266,7 +281,7 @@ pub fn stream_trajectory(
                 return Err(StreamError::NotFinite { joint: j, time: t });
             }
             if let Some(limits) = trajectory.limits.get(j)
-                && !limits.contains(position)
+                && !(limits.lower - LIMIT_SLACK..=limits.upper + LIMIT_SLACK).contains(&position)
             {
                 return Err(StreamError::OutOfLimits {
                     joint: j,
@@ -275,7 +290,7 @@ pub fn stream_trajectory(
                     limits: *limits,
                 });
             }
-            write!(csv, ",{position},{velocity},{acceleration}")?;
+            let _ = write!(row, ",{position},{velocity},{acceleration}");
             positions[j] = position;
             velocities[j] = velocity;
             accelerations[j] = acceleration;
@@ -285,22 +300,22 @@ pub fn stream_trajectory(
             r.max_velocity = r.max_velocity.max(velocity.abs());
             r.max_acceleration = r.max_acceleration.max(acceleration.abs());
         }
-        writeln!(csv)?;
-        json.write_all(if k == 0 { b"\n    " } else { b",\n    " })?;
-        serde_json::to_writer(
-            &mut *json,
-            &JointTrajectoryPoint {
-                positions: &positions,
-                velocities: &velocities,
-                accelerations: &accelerations,
-                effort: &[],
-                time_from_start: Duration::from_seconds(t - trajectory.start),
-            },
-        )
-        .map_err(io::Error::from)?;
+        row.push('\n');
+        csv.write_all(row.as_bytes()).map_err(to_csv)?;
+        point.clear();
+        point.extend_from_slice(if k == 0 { b"\n    " } else { b",\n    " });
+        let sample = JointTrajectoryPoint {
+            positions: &positions,
+            velocities: &velocities,
+            accelerations: &accelerations,
+            effort: &[],
+            time_from_start: Duration::from_seconds(t - trajectory.start),
+        };
+        serde_json::to_writer(&mut point, &sample).map_err(|e| to_json(e.into()))?;
+        json.write_all(&point).map_err(to_json)?;
         tick();
     }
-    json.write_all(b"\n  ]\n}\n")?;
+    json.write_all(b"\n  ]\n}\n").map_err(to_json)?;
     Ok(SampleSummary {
         samples: count,
         span: (trajectory.start, trajectory.end),
@@ -346,14 +361,17 @@ pub fn write_knots(out: &mut impl Write, names: &[String], knots: &[KnotRow]) ->
 /// [`commit`](Self::commit); dropped without a commit, everything it made is removed.
 ///
 /// - A directory that does not exist is built whole under a hidden name beside it
-///   (`.<name>.<pid>.tmp`), then renamed into place: one step. Parent directories it had to
-///   make are removed again if the commit does not happen.
-/// - Into an existing directory, each file is written as `.<file>.<pid>.tmp`; at the commit
-///   every file it replaces is first set aside, and if any rename fails the set-aside files
-///   are put back. A lock file (`.knotpath.lock`, holding the writer's pid) keeps a second
-///   `knotpath` from writing into the same directory at the same time.
-/// - Hidden temporaries and locks left by a `knotpath` that was killed (its pid no longer
-///   running) are removed when the next one writes there.
+///   (`.knotpath-tmp.<pid>.<name>`), then renamed into place: one step. Parent directories
+///   it had to make are removed again if the commit does not happen.
+/// - Into an existing directory, each file is written as `.knotpath-tmp.<pid>.<file>`. At the
+///   commit every file it replaces is first set aside (`.knotpath-old.<pid>.<file>`), and if
+///   any rename fails the set-aside files are put back. The directory is locked meanwhile
+///   (an advisory `flock` on the directory itself, released by the system when the process
+///   ends, however it ends), so a second `knotpath` cannot write into it at the same time.
+/// - What a `knotpath` that was killed left (its pid no longer running, as `/proc` tells) is
+///   cleared by the next one that writes there: its temporaries removed, its set-aside files
+///   put back where their file is missing (a rollback it did not finish), else removed.
+///   Only names of that exact form are touched.
 #[derive(Debug)]
 pub struct Staging {
     dir: PathBuf,
@@ -369,23 +387,38 @@ pub struct Staging {
 enum Place {
     /// Into a new directory, built at this temporary path.
     New(PathBuf),
-    /// Into an existing directory, holding this lock file.
-    Existing(PathBuf),
+    /// Into an existing directory, holding its lock until the staging is dropped.
+    Existing { _lock: DirectoryLock },
 }
 
-/// The lock file of an existing output directory.
-pub const LOCK_FILE: &str = ".knotpath.lock";
+/// The hidden prefix of temporaries.
+const TEMPORARY: &str = ".knotpath-tmp.";
+/// The hidden prefix of replaced files set aside during a commit.
+const SET_ASIDE: &str = ".knotpath-old.";
 
 type WriteResult<T> = Result<T, (PathBuf, io::Error)>;
+
+/// `.<prefix><pid>.<name>`.
+fn hidden(prefix: &str, name: &str) -> String {
+    format!("{prefix}{}.{name}", std::process::id())
+}
 
 impl Staging {
     /// Prepares to write `files` (their names) into `dir`.
     ///
     /// # Errors
     /// The path and the I/O error: `dir` is a file, ends in `.` or `..` while it does not
-    /// exist, cannot be made, or another `knotpath` is writing into it.
+    /// exist, cannot be made, holds a directory where an output file goes, or another
+    /// `knotpath` is writing into it.
     pub fn begin(dir: &Path, files: &[&str]) -> WriteResult<Self> {
-        let pid = std::process::id();
+        let parent = match dir.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let stem = dir.file_name().map(|n| n.to_string_lossy().into_owned());
+        if let Some(stem) = &stem {
+            clear_stale(&parent, |name| name == stem, false);
+        }
         if dir.exists() {
             if !dir.is_dir() {
                 return Err((
@@ -396,6 +429,8 @@ impl Staging {
                     ),
                 ));
             }
+            let lock = DirectoryLock::take(dir)?;
+            clear_stale(dir, |name| files.contains(&name), true);
             for name in files {
                 let target = dir.join(name);
                 if target.exists() && !target.is_file() {
@@ -408,24 +443,15 @@ impl Staging {
                     ));
                 }
             }
-            remove_stale(dir, |name| {
-                files.iter().any(|f| {
-                    name.strip_prefix('.')
-                        .and_then(|n| n.strip_prefix(f))
-                        .is_some_and(|n| n.starts_with('.'))
-                })
-            });
-            let lock = dir.join(LOCK_FILE);
-            take_lock(&lock, pid)?;
             return Ok(Self {
                 dir: dir.to_path_buf(),
-                place: Place::Existing(lock),
+                place: Place::Existing { _lock: lock },
                 files: Vec::new(),
                 made_parents: Vec::new(),
                 committed: false,
             });
         }
-        let Some(stem) = dir.file_name().map(|n| n.to_string_lossy().into_owned()) else {
+        let Some(stem) = stem else {
             return Err((
                 dir.to_path_buf(),
                 io::Error::new(
@@ -433,10 +459,6 @@ impl Staging {
                     "a new output directory must end in a name (not `.` or `..`)",
                 ),
             ));
-        };
-        let parent = match dir.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
         };
         let mut made_parents = Vec::new();
         let mut missing = parent.as_path();
@@ -449,14 +471,12 @@ impl Staging {
         }
         let staging = Self {
             dir: dir.to_path_buf(),
-            place: Place::New(parent.join(format!(".{stem}.{pid}.tmp"))),
+            place: Place::New(parent.join(hidden(TEMPORARY, &stem))),
             files: Vec::new(),
             made_parents,
             committed: false,
         };
         fs::create_dir_all(&parent).map_err(|e| (parent.clone(), e))?;
-        let prefix = format!(".{stem}.");
-        remove_stale(&parent, |name| name.starts_with(&prefix));
         if let Place::New(temporary) = &staging.place {
             fs::create_dir(temporary).map_err(|e| (temporary.clone(), e))?;
         }
@@ -470,7 +490,7 @@ impl Staging {
     pub fn create(&mut self, name: &str) -> WriteResult<BufWriter<File>> {
         let path = match &self.place {
             Place::New(temporary) => temporary.join(name),
-            Place::Existing(_) => self.dir.join(format!(".{name}.{}.tmp", std::process::id())),
+            Place::Existing { .. } => self.dir.join(hidden(TEMPORARY, name)),
         };
         let file = File::create(&path).map_err(|e| (path.clone(), e))?;
         self.files.push((name.to_owned(), path));
@@ -486,14 +506,13 @@ impl Staging {
             Place::New(temporary) => {
                 fs::rename(temporary, &self.dir).map_err(|e| (self.dir.clone(), e))?;
             }
-            Place::Existing(_) => {
-                let pid = std::process::id();
+            Place::Existing { .. } => {
                 // (target, set-aside copy of what it replaced, if any) of each file moved in.
                 let mut moved: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
                 let mut outcome = Ok(());
                 for (name, temporary) in &self.files {
                     let target = self.dir.join(name);
-                    let aside = self.dir.join(format!(".{name}.{pid}.old"));
+                    let aside = self.dir.join(hidden(SET_ASIDE, name));
                     let had = target.exists();
                     if had && let Err(e) = fs::rename(&target, &aside) {
                         outcome = Err((target, e));
@@ -529,99 +548,107 @@ impl Staging {
 
 impl Drop for Staging {
     fn drop(&mut self) {
+        if self.committed {
+            return;
+        }
         match &self.place {
             Place::New(temporary) => {
-                if !self.committed {
-                    let _ = fs::remove_dir_all(temporary);
-                    for dir in &self.made_parents {
-                        let _ = fs::remove_dir(dir);
-                    }
+                let _ = fs::remove_dir_all(temporary);
+                for dir in &self.made_parents {
+                    let _ = fs::remove_dir(dir);
                 }
             }
-            Place::Existing(lock) => {
-                if !self.committed {
-                    for (_, temporary) in &self.files {
-                        let _ = fs::remove_file(temporary);
-                    }
+            Place::Existing { .. } => {
+                for (_, temporary) in &self.files {
+                    let _ = fs::remove_file(temporary);
                 }
-                let _ = fs::remove_file(lock);
             }
         }
     }
 }
 
-/// Takes the lock file of an existing output directory, replacing one whose writer is gone.
-fn take_lock(lock: &Path, pid: u32) -> WriteResult<()> {
-    for _ in 0..2 {
-        match fs::OpenOptions::new()
+/// An exclusive advisory lock on a directory, held while the value lives (and released by
+/// the system if the process dies).
+#[derive(Debug)]
+struct DirectoryLock {
+    _file: File,
+}
+
+impl DirectoryLock {
+    fn take(dir: &Path) -> WriteResult<Self> {
+        let file = lock_handle(dir).map_err(|e| (dir.to_path_buf(), e))?;
+        match file.try_lock() {
+            Ok(()) => Ok(Self { _file: file }),
+            Err(fs::TryLockError::WouldBlock) => Err((
+                dir.to_path_buf(),
+                io::Error::new(
+                    io::ErrorKind::WouldBlock,
+                    "another knotpath is writing into this directory",
+                ),
+            )),
+            Err(fs::TryLockError::Error(e)) => Err((dir.to_path_buf(), e)),
+        }
+    }
+}
+
+/// What is locked: the directory itself where it can be opened (Unix), else a lock file in
+/// it, `.knotpath.lock`, which is left in place (removing a lock file races with its next
+/// taker).
+fn lock_handle(dir: &Path) -> io::Result<File> {
+    #[cfg(unix)]
+    {
+        File::open(dir)
+    }
+    #[cfg(not(unix))]
+    {
+        fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
             .write(true)
-            .create_new(true)
-            .open(lock)
-        {
-            Ok(mut file) => {
-                return write!(file, "{pid}").map_err(|e| (lock.to_path_buf(), e));
-            }
-            Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {
-                let holder = fs::read_to_string(lock)
-                    .ok()
-                    .and_then(|s| s.trim().parse::<u32>().ok());
-                match holder {
-                    Some(other) if other != pid && !running(other) => {
-                        let _ = fs::remove_file(lock);
-                    }
-                    _ => {
-                        return Err((
-                            lock.to_path_buf(),
-                            io::Error::new(
-                                io::ErrorKind::WouldBlock,
-                                format!(
-                                    "another knotpath (pid {}) is writing into this directory",
-                                    holder.map_or_else(|| "unknown".to_owned(), |p| p.to_string())
-                                ),
-                            ),
-                        ));
-                    }
-                }
-            }
-            Err(e) => return Err((lock.to_path_buf(), e)),
-        }
+            .open(dir.join(".knotpath.lock"))
     }
-    Err((
-        lock.to_path_buf(),
-        io::Error::new(io::ErrorKind::WouldBlock, "the lock is contended"),
-    ))
 }
 
-/// Whether process `pid` runs (where `/proc` tells; elsewhere assumed running).
+/// Whether process `pid` runs (where `/proc` tells; elsewhere assumed running, so that
+/// nothing is cleared).
 fn running(pid: u32) -> bool {
     let proc = Path::new("/proc");
     !proc.is_dir() || proc.join(pid.to_string()).exists()
 }
 
-/// Removes the hidden temporaries (`….<pid>.tmp` or `….<pid>.old`) in `dir` that `selects`
-/// picks and whose writer no longer runs.
-fn remove_stale(dir: &Path, selects: impl Fn(&str) -> bool) {
+/// Clears in `dir` the temporaries (and, with `set_aside`, the set-aside files) of killed
+/// writers whose final name `ours` selects: temporaries removed; a set-aside file put back
+/// where its file is missing, else removed.
+fn clear_stale(dir: &Path, ours: impl Fn(&str) -> bool, set_aside: bool) {
     let Ok(entries) = fs::read_dir(dir) else {
         return;
     };
     for entry in entries.flatten() {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if !selects(&name) {
-            continue;
-        }
-        let Some(rest) = name
-            .strip_suffix(".tmp")
-            .or_else(|| name.strip_suffix(".old"))
-        else {
+        let entry_name = entry.file_name().to_string_lossy().into_owned();
+        let (prefix, is_aside) = if entry_name.starts_with(TEMPORARY) {
+            (TEMPORARY, false)
+        } else if set_aside && entry_name.starts_with(SET_ASIDE) {
+            (SET_ASIDE, true)
+        } else {
             continue;
         };
-        let Some(pid) = rest.rsplit('.').next().and_then(|p| p.parse::<u32>().ok()) else {
+        let Some((pid, name)) = entry_name[prefix.len()..].split_once('.') else {
             continue;
         };
-        if pid == std::process::id() || running(pid) {
+        let Ok(pid) = pid.parse::<u32>() else {
+            continue;
+        };
+        if !ours(name) || pid == std::process::id() || running(pid) {
             continue;
         }
         let path = entry.path();
+        if is_aside {
+            let target = dir.join(name);
+            if !target.exists() {
+                let _ = fs::rename(&path, &target);
+                continue;
+            }
+        }
         let _ = if path.is_dir() {
             fs::remove_dir_all(&path)
         } else {
@@ -724,7 +751,7 @@ mod tests {
             .unwrap();
         // The second file's rename fails (its temporary is gone): the first is put back.
         let staging = stage(&dir, &[("x.csv", b"new x"), ("y.csv", b"new y")]).unwrap();
-        fs::remove_file(dir.join(format!(".y.csv.{}.tmp", std::process::id()))).unwrap();
+        fs::remove_file(dir.join(hidden(TEMPORARY, "y.csv"))).unwrap();
         assert!(staging.commit().is_err());
         assert_eq!(fs::read(dir.join("x.csv")).unwrap(), b"old x");
         assert_eq!(fs::read(dir.join("y.csv")).unwrap(), b"old y");
@@ -755,12 +782,31 @@ mod tests {
             "the lock is held"
         );
         drop(first);
-        // A lock and a temporary of a writer that is gone (pid 0 is never a user process
-        // in /proc) are removed by the next writer.
-        fs::write(dir.join(LOCK_FILE), "0").unwrap();
-        fs::write(dir.join(".x.csv.0.tmp"), "partial").unwrap();
-        stage(&dir, &[("x.csv", b"1")]).unwrap().commit().unwrap();
-        assert_eq!(names(&dir), ["x.csv"]);
+        // A killed writer (pid 0 is never a user process in /proc) left a temporary and a
+        // set-aside copy whose file it had not put back; a user's look-alike files stay.
+        fs::write(dir.join(".knotpath-tmp.0.x.csv"), "partial").unwrap();
+        fs::write(dir.join(".knotpath-old.0.y.csv"), "old y").unwrap();
+        fs::write(dir.join(".y.csv.0.old"), "user's").unwrap();
+        fs::write(dir.join(".knotpath-tmp.0.mine"), "user's").unwrap();
+        fs::write(root.path().join(".knotpath-tmp.0.out"), "").unwrap();
+        stage(&dir, &[("x.csv", b"1"), ("y.csv", b"2")])
+            .unwrap()
+            .commit()
+            .unwrap();
+        assert_eq!(
+            names(&dir),
+            [".knotpath-tmp.0.mine", ".y.csv.0.old", "x.csv", "y.csv"]
+        );
+        assert_eq!(names(root.path()), ["out"]);
+        // The set-aside y.csv was put back first, then replaced by the commit.
+        assert_eq!(fs::read(dir.join("y.csv")).unwrap(), b"2");
+        fs::write(dir.join(".knotpath-old.0.z.csv"), "old z").unwrap();
+        stage(&dir, &[("z.csv", b"")]).unwrap();
+        assert_eq!(
+            fs::read(dir.join("z.csv")).unwrap(),
+            b"old z",
+            "a rollback finished"
+        );
     }
 
     #[test]

@@ -67,13 +67,23 @@ impl Planned {
 pub struct PlanFailure {
     /// The stage that failed.
     pub stage: &'static str,
+    /// The job field the failure is about, where one is (`path` for a path the arm cannot
+    /// follow between the instants `check` tries).
+    pub field: Option<&'static str>,
     /// Why.
     pub message: String,
 }
 
 impl std::fmt::Display for PlanFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} failed: {}", self.stage, self.message)
+        match self.field {
+            Some(field) => write!(
+                f,
+                "{} failed on field `{field}`: {}",
+                self.stage, self.message
+            ),
+            None => write!(f, "{} failed: {}", self.stage, self.message),
+        }
     }
 }
 
@@ -108,6 +118,7 @@ impl From<FieldError> for PlanError {
 fn failure(stage: &'static str, e: impl std::fmt::Display) -> PlanError {
     PlanError::Failure(PlanFailure {
         stage,
+        field: None,
         message: e.to_string(),
     })
 }
@@ -204,12 +215,13 @@ where
 pub fn plan(request: Request) -> Result<Planned, PlanError> {
     check_reach(&request)?;
     let tracking = request.tracking.as_ref();
+    let arm = &request.arm;
     match request.motion {
-        Motion::Cartesian(c) => match &request.arm {
-            BuiltArm::Planar2R(a, k) => plan_cartesian(a, *k, &c, tracking),
-            BuiltArm::Puma560(a, k) => plan_cartesian(a, *k, &c, tracking),
-            BuiltArm::Puma560Dh(a, k) => plan_cartesian(a, *k, &c, tracking),
-            BuiltArm::Sir1(a, k) => plan_cartesian(a, *k, &c, tracking),
+        Motion::Cartesian(c) => match arm {
+            BuiltArm::Planar2R(a, k) => plan_cartesian(a, *k, &c, tracking, arm),
+            BuiltArm::Puma560(a, k) => plan_cartesian(a, *k, &c, tracking, arm),
+            BuiltArm::Puma560Dh(a, k) => plan_cartesian(a, *k, &c, tracking, arm),
+            BuiltArm::Sir1(a, k) => plan_cartesian(a, *k, &c, tracking, arm),
         },
         Motion::Joints(j) => plan_joints(&request.arm, j, tracking),
         Motion::Avoid(a) => match &request.arm {
@@ -219,11 +231,14 @@ pub fn plan(request: Request) -> Result<Planned, PlanError> {
     }
 }
 
+/// The pipeline on a Cartesian path; `built` is the same arm, for the tip orientation of a
+/// position-only arm's knots.
 fn plan_cartesian<A>(
     arm: &A,
     configuration: A::Configuration,
     request: &CartesianRequest,
     tracking: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+    built: &BuiltArm,
 ) -> Result<Planned, PlanError>
 where
     A: Arm,
@@ -237,15 +252,19 @@ where
         pipeline = pipeline.motors(motors, *settings);
     }
     let plan = pipeline.plan().map_err(|e| match e {
-        // The path, not the planner: the arm cannot follow it (between the reach check's
-        // instants), or it stops where it must move.
+        // The path, not the planner: the arm cannot follow it between the instants the
+        // reach check tried, or it stops where it must move.
         PipelineError::Cartesian(
             e @ (CartesianError::Kinematics { .. }
             | CartesianError::JointJump { .. }
             | CartesianError::Stationary { .. }
             | CartesianError::NonFinitePath { .. }
             | CartesianError::OffPlane { .. }),
-        ) => PlanError::Field(FieldError::new("path", e)),
+        ) => PlanError::Failure(PlanFailure {
+            stage: "the knot placement",
+            field: Some("path"),
+            message: e.to_string(),
+        }),
         e => failure("the pipeline", e),
     })?;
     let knots = plan
@@ -254,7 +273,12 @@ where
         .map(|k| KnotRow {
             time: k.time,
             position: k.pose.translation.vector,
-            rotation: k.pose.rotation,
+            // The path's orientation where the arm follows it; a position-only arm's own.
+            rotation: if A::Target::ORIENTED {
+                k.pose.rotation
+            } else {
+                tip_pose(built, k.joints.as_ref()).rotation
+            },
             joints: k.joints.as_ref().to_vec(),
             note: None,
         })

@@ -241,11 +241,31 @@ fn tolerances_must_be_positive() {
     }
     invalid(
         &replace(
-            LINE,
-            "position = 5e-4",
-            "position = 5e-4\norientation = -1.0",
+            CYCLOID,
+            "position = 1e-5",
+            "position = 1e-5\norientation = -1.0",
         ),
         &["invalid field `tolerances.orientation`", "got -1"],
+    );
+    // The 2R reaches positions only: an orientation tolerance or pose means nothing.
+    invalid(
+        &replace(
+            LINE,
+            "position = 5e-4",
+            "position = 5e-4\norientation = 1e-3",
+        ),
+        &[
+            "invalid field `tolerances.orientation`",
+            "reaches positions only",
+        ],
+    );
+    invalid(
+        &replace(
+            LINE,
+            "[-0.028188, 0.37782549744, 0.0] }",
+            "[-0.028188, 0.37782549744, 0.0], rpy = [0.0, 1.5, 0.0] }",
+        ),
+        &["invalid field `path.end.rpy`", "reaches positions only"],
     );
     invalid(
         &replace(
@@ -692,4 +712,71 @@ fn an_output_directory_must_end_in_a_name() {
         .map(|e| e.unwrap().file_name())
         .collect();
     assert_eq!(left, ["job.toml"]);
+}
+
+#[test]
+fn a_law_ending_on_a_joint_limit_plans() {
+    // π on a one-turn joint: the quintic ends within rounding of the limit, not past it.
+    let job = r#"[arm]
+model = "puma560"
+one_turn_limits = true
+
+[path]
+kind = "joints"
+times = [0.0, 1.3]
+waypoints = [[0, 0, 0, 0, 0, 0], [3.141592653589793, 0, 0, 0, 0, 0]]
+law = { kind = "quintic" }
+"#;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("job.toml"), job).unwrap();
+    let run = knotpath_in(dir.path(), &["plan", "job.toml", "--out", "out"]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+}
+
+#[test]
+fn a_path_unreachable_between_the_checked_instants_fails_planning_naming_the_path() {
+    // The 2R with l2 just short of l1 has a hole of radius 1 mm at its base. The line passes
+    // 0.5 mm from the base, through the hole, between two of the 257 instants `check` tries.
+    let job = r#"[arm]
+model = "planar-2r"
+lengths = [1.0, 0.999]
+elbow = "up"
+
+[path]
+kind = "line"
+start = { position = [-0.32, 0.0005, 0.0] }
+end = { position = [0.7, 0.0005, 0.0] }
+law = { kind = "cubic", duration = 1.0 }
+
+[tolerances]
+position = 1e-4
+"#;
+    let out = fails(job);
+    assert_eq!(out.check_code, Some(0), "check tries 257 instants only");
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("the knot placement failed on field `path`"),
+        "{}",
+        out.stderr
+    );
+    assert!(out.stderr.contains("inner reach"), "{}", out.stderr);
+}
+
+#[test]
+fn more_values_are_refused_by_their_own_field() {
+    invalid(
+        &replace(LINE, "duration = 10.0", "duration = 10.0, start_time = 1e9"),
+        &["invalid field `path.law.start_time`", "at most 1000000 s"],
+    );
+    invalid(
+        &replace(CORNERS, "times = [0.0, 1.0, 2.0]", "times = [0.0, 1.0]"),
+        &["invalid field `path.times`", "2 times for 3 points"],
+    );
+    invalid(
+        &format!(
+            "{LINE}\n[[tracking.motor]]\nsteps_per_revolution = 400\nmax_speed = 314.0\nmax_acceleration = 17.0\nmax_pulse_rate = 20000.0\ngear_ratio = 0.0\n\n[[tracking.motor]]\nsteps_per_revolution = 0\nmax_speed = 314.0\nmax_acceleration = 17.0\nmax_pulse_rate = 20000.0\n"
+        ),
+        &["invalid field `tracking.motor[0].gear_ratio`", "got 0"],
+    );
 }
