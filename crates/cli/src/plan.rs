@@ -341,7 +341,10 @@ fn plan_joints(
         })
         .collect();
     let mut report = String::new();
-    let (t0, tf) = (request.times[0], request.times[request.times.len() - 1]);
+    let (t0, tf) = (
+        request.times.first().copied().unwrap_or(0.0),
+        request.times.last().copied().unwrap_or(0.0),
+    );
     let _ = writeln!(
         report,
         "joint waypoints: {} waypoints over [{t0}, {tf}] s, law {:?}",
