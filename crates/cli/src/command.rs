@@ -136,14 +136,16 @@ fn summary(request: &Request) -> String {
         Motion::Cartesian(c) => {
             let _ = write!(
                 line,
-                " over [{}, {}] s, tolerance {} m / {} rad, spline {:?}, ends {:?}",
+                " over [{}, {}] s, tolerance {} m",
                 c.path.start_time(),
                 c.path.end_time(),
                 c.tolerances.position,
-                c.tolerances.orientation,
-                c.spline,
-                c.ends
             );
+            // A position-only arm has no orientation tolerance to state.
+            if request.arm.oriented() {
+                let _ = write!(line, " / {} rad", c.tolerances.orientation);
+            }
+            let _ = write!(line, ", spline {:?}, ends {:?}", c.spline, c.ends);
         }
         Motion::Joints(j) => {
             let _ = write!(line, ", {} waypoints, law {:?}", j.waypoints.len(), j.law);

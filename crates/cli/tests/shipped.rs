@@ -207,7 +207,12 @@ fn example_363_follows_its_line_and_matches_the_library() {
     for row in &rows {
         for j in 0..2 {
             let q = plan.splines[j].position(row[0]);
-            assert!((row[1 + 3 * j] - q).abs() < 1e-9, "joint {j} at {}", row[0]);
+            // Measured 1.4e-11 rad: the line and the graph Y = f(X) round differently.
+            assert!(
+                (row[1 + 3 * j] - q).abs() < 1e-10,
+                "joint {j} at {}",
+                row[0]
+            );
         }
     }
 }
