@@ -1,6 +1,7 @@
 //! Project automation for knotpath, run as `cargo xtask <command>`.
 //!
 //! - `cargo xtask ci`: the steps of `.ci/run` (format check, clippy with warnings denied, the
+//!   documentation with warnings denied, the facade under each of its features alone, the
 //!   test suite, the figures), each timed, stopping at the first failure.
 //! - `cargo xtask figures`: the documents' figures, redrawn from the library as SVG files in
 //!   `target/figures/` with an index (`index.md`, `index.html`); see [`figures`].
@@ -14,19 +15,87 @@ mod figures;
 use std::process::{Command, ExitCode};
 use std::time::Instant;
 
-/// The CI steps, in order, as argument lists for `cargo`.
-const CI_STEPS: &[&[&str]] = &[
-    &["fmt", "--all", "--check"],
-    &[
+/// One CI step: environment variables, then the arguments of `cargo`.
+struct Step {
+    /// Variables set for the step (name, value).
+    env: &'static [(&'static str, &'static str)],
+    /// The arguments of `cargo`.
+    args: &'static [&'static str],
+}
+
+impl Step {
+    /// A step without variables.
+    const fn cargo(args: &'static [&'static str]) -> Self {
+        Self { env: &[], args }
+    }
+
+    /// The step as a shell line, as `.ci/run` writes it.
+    fn line(&self) -> String {
+        let mut line = String::new();
+        for (name, value) in self.env {
+            line.push_str(&format!("{name}=\"{value}\" "));
+        }
+        line.push_str("cargo ");
+        line.push_str(&self.args.join(" "));
+        line
+    }
+}
+
+/// The facade's features, each of which must build alone.
+const FACADE_FEATURES: [&str; 8] = [
+    "profiles",
+    "kinematics",
+    "cartesian",
+    "splines",
+    "tracking",
+    "avoidance",
+    "pipeline",
+    "serde",
+];
+
+/// `cargo clippy -p knotpath --no-default-features --features <feature> -- -D warnings`: the
+/// facade with only that feature on, what a user who takes one crate of the workspace builds.
+macro_rules! alone {
+    ($feature:literal) => {
+        Step::cargo(&[
+            "clippy",
+            "-p",
+            "knotpath",
+            "--no-default-features",
+            "--features",
+            $feature,
+            "--",
+            "-D",
+            "warnings",
+        ])
+    };
+}
+
+/// The CI steps, in order.
+const CI_STEPS: &[Step] = &[
+    Step::cargo(&["fmt", "--all", "--check"]),
+    Step::cargo(&[
         "clippy",
         "--workspace",
         "--all-targets",
         "--",
         "-D",
         "warnings",
-    ],
-    &["test", "--workspace"],
-    &["xtask", "figures"],
+    ]),
+    Step {
+        env: &[("RUSTDOCFLAGS", "-D warnings")],
+        args: &["doc", "--workspace", "--no-deps"],
+    },
+    alone!("profiles"),
+    alone!("kinematics"),
+    alone!("cartesian"),
+    alone!("splines"),
+    alone!("tracking"),
+    alone!("avoidance"),
+    alone!("pipeline"),
+    alone!("serde"),
+    Step::cargo(&["test", "--workspace"]),
+    Step::cargo(&["xtask", "figures"]),
 ];
 
 /// Runs the command named by the first argument.
@@ -79,10 +148,13 @@ fn ci() -> ExitCode {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let started = Instant::now();
     for step in CI_STEPS {
-        let line = format!("cargo {}", step.join(" "));
+        let line = step.line();
         println!("xtask ci: {line}");
         let step_started = Instant::now();
-        let status = Command::new(&cargo).args(*step).status();
+        let status = Command::new(&cargo)
+            .args(step.args)
+            .envs(step.env.iter().copied())
+            .status();
         match status {
             Ok(s) if s.success() => {
                 println!(
@@ -109,7 +181,7 @@ fn ci() -> ExitCode {
 
 #[cfg(test)]
 mod tests {
-    use super::CI_STEPS;
+    use super::{CI_STEPS, FACADE_FEATURES};
 
     #[test]
     fn ci_script_runs_the_same_steps_in_the_same_order() {
@@ -117,13 +189,36 @@ mod tests {
         let commands: Vec<String> = script
             .lines()
             .map(str::trim)
-            .filter(|l| l.starts_with("cargo "))
+            .filter(|l| !l.is_empty() && !l.starts_with('#'))
+            .filter(|l| l.starts_with("cargo ") || l.contains(" cargo "))
             .map(str::to_owned)
             .collect();
-        let expected: Vec<String> = CI_STEPS
-            .iter()
-            .map(|s| format!("cargo {}", s.join(" ")))
-            .collect();
+        let expected: Vec<String> = CI_STEPS.iter().map(super::Step::line).collect();
         assert_eq!(commands, expected, ".ci/run and xtask's CI_STEPS differ");
+    }
+
+    #[test]
+    fn every_facade_feature_is_built_alone() {
+        let manifest = include_str!("../../crates/knotpath/Cargo.toml");
+        let features = manifest
+            .split("[features]")
+            .nth(1)
+            .and_then(|rest| rest.split("\n[").next())
+            .expect("a [features] table");
+        let declared: Vec<&str> = features
+            .lines()
+            .filter_map(|l| l.split_once(" = "))
+            .map(|(name, _)| name.trim())
+            .filter(|name| *name != "default")
+            .collect();
+        assert_eq!(declared, FACADE_FEATURES, "the facade's features");
+        for feature in FACADE_FEATURES {
+            assert!(
+                CI_STEPS
+                    .iter()
+                    .any(|s| s.args.windows(2).any(|w| w == ["--features", feature])),
+                "no CI step builds the facade with only `{feature}`"
+            );
+        }
     }
 }

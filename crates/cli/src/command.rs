@@ -6,9 +6,10 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::build::{Motion, Request, build};
+use crate::build::build;
 use crate::error::CliError;
 use crate::examples::{SHIPPED, find};
+use crate::request::{Motion, Request};
 use knotpath::kinematics::JointLimits;
 
 use crate::export::{

@@ -953,7 +953,10 @@ mod tests {
         let run = |tolerance: f64, velocity: f64| {
             let check = PathCheck {
                 path: Box::new(chord.clone()),
-                arm: crate::build::BuiltArm::Planar2R(arm, Elbow::Down),
+                arm: std::sync::Arc::clone(
+                    crate::arm::BuiltArm::new(crate::job::ArmModel::Planar2R, arm, Elbow::Down)
+                        .object(),
+                ),
                 tolerance: Deviation {
                     position: tolerance,
                     orientation: f64::INFINITY,

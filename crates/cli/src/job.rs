@@ -7,6 +7,9 @@
 use std::fmt;
 use std::marker::PhantomData;
 
+use knotpath::kinematics::{
+    Elbow, Puma560Configuration, Puma560DhDimensions, Puma560Dimensions, Sir1Configuration,
+};
 use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
@@ -102,8 +105,64 @@ pub enum ArmSpec {
     Sir1(Sir1Spec),
 }
 
-/// The values of `arm.model`.
-pub const ARM_MODELS: [&str; 4] = ["planar-2r", "puma560", "puma560-dh", "sir1"];
+/// The arm models a job may name: the one list of them (`arm.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ArmModel {
+    /// `planar-2r`.
+    Planar2R,
+    /// `puma560`.
+    Puma560,
+    /// `puma560-dh`.
+    Puma560Dh,
+    /// `sir1`.
+    Sir1,
+}
+
+impl ArmModel {
+    /// Every model, in the order of [`ARM_MODELS`].
+    pub const ALL: [Self; 4] = [Self::Planar2R, Self::Puma560, Self::Puma560Dh, Self::Sir1];
+
+    /// The model's tag in a job (`arm.model`).
+    #[must_use]
+    pub const fn tag(self) -> &'static str {
+        match self {
+            Self::Planar2R => "planar-2r",
+            Self::Puma560 => "puma560",
+            Self::Puma560Dh => "puma560-dh",
+            Self::Sir1 => "sir1",
+        }
+    }
+}
+
+impl fmt::Display for ArmModel {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.tag())
+    }
+}
+
+/// The values of `arm.model`, from [`ArmModel::ALL`].
+pub const ARM_MODELS: [&str; 4] = {
+    let mut tags = [""; 4];
+    let mut i = 0;
+    while i < 4 {
+        tags[i] = ArmModel::ALL[i].tag();
+        i += 1;
+    }
+    tags
+};
+
+impl ArmSpec {
+    /// The model.
+    #[must_use]
+    pub fn model(&self) -> ArmModel {
+        match self {
+            Self::Planar2R(_) => ArmModel::Planar2R,
+            Self::Puma560(_) => ArmModel::Puma560,
+            Self::Puma560Dh(_) => ArmModel::Puma560Dh,
+            Self::Sir1(_) => ArmModel::Sir1,
+        }
+    }
+}
 
 /// A planar 2R arm.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -113,7 +172,7 @@ pub struct Planar2RSpec {
     pub lengths: Exactly<f64, 2>,
     /// The elbow branch: "up" or "down" (required for a Cartesian path, refused for joint
     /// waypoints, which fix it themselves).
-    pub elbow: Option<ElbowSpec>,
+    pub elbow: Option<Elbow>,
     /// The joint limits, `[[lower, upper], …]` in rad, one pair per joint (default: the
     /// model's; docs/cli.md lists them).
     pub limits: Option<Vec<Exactly<f64, 2>>>,
@@ -128,13 +187,15 @@ pub struct Planar2RSpec {
 #[serde(deny_unknown_fields)]
 pub struct Puma560Spec {
     /// The thesis's link dimensions (default: the standard PUMA 560).
-    pub dimensions: Option<Puma560DimensionSpec>,
+    pub dimensions: Option<Puma560Dimensions>,
     /// Every joint over one turn, [−π, π] (the thesis's case), instead of the data sheet's
     /// limits.
     #[serde(default)]
     pub one_turn_limits: bool,
-    /// The arm configuration (required for a Cartesian path, refused for joint waypoints).
-    pub configuration: Option<PumaConfigurationSpec>,
+    /// The arm configuration (required for a Cartesian path, refused for joint waypoints):
+    /// the names (`shoulder`, `elbow`, `wrist`), the thesis's `k = [k1, k2, k3]` or the
+    /// toolbox's three letters (`"ruf"`).
+    pub configuration: Option<Puma560Configuration>,
     /// The joint limits, `[[lower, upper], …]` in rad, one pair per joint (default: the
     /// model's; docs/cli.md lists them).
     pub limits: Option<Vec<Exactly<f64, 2>>>,
@@ -149,9 +210,11 @@ pub struct Puma560Spec {
 #[serde(deny_unknown_fields)]
 pub struct Puma560DhSpec {
     /// The classic DH dimensions (default: the classic set).
-    pub dimensions: Option<Puma560DhDimensionSpec>,
-    /// The arm configuration (required for a Cartesian path, refused for joint waypoints).
-    pub configuration: Option<PumaConfigurationSpec>,
+    pub dimensions: Option<Puma560DhDimensions>,
+    /// The arm configuration (required for a Cartesian path, refused for joint waypoints):
+    /// the names (`shoulder`, `elbow`, `wrist`), the thesis's `k = [k1, k2, k3]` or the
+    /// toolbox's three letters (`"ruf"`).
+    pub configuration: Option<Puma560Configuration>,
     /// The joint limits, `[[lower, upper], …]` in rad, one pair per joint (default: the
     /// model's; docs/cli.md lists them).
     pub limits: Option<Vec<Exactly<f64, 2>>>,
@@ -173,7 +236,7 @@ pub struct Sir1Spec {
     pub a3: f64,
     /// The configuration (required for a Cartesian path, refused for joint waypoints and for
     /// an `avoid` path, which chooses its own).
-    pub configuration: Option<Sir1ConfigurationSpec>,
+    pub configuration: Option<Sir1Configuration>,
     /// The joint limits, `[[lower, upper], …]` in rad, one pair per joint (default: the
     /// model's; docs/cli.md lists them).
     pub limits: Option<Vec<Exactly<f64, 2>>>,
@@ -181,108 +244,6 @@ pub struct Sir1Spec {
     pub velocity_limits: Option<Vec<f64>>,
     /// The joint acceleration limits, rad/s², one per joint (default: the model's, if any).
     pub acceleration_limits: Option<Vec<f64>>,
-}
-
-/// An elbow branch.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ElbowSpec {
-    /// Elbow up (thesis k2 = +1).
-    Up,
-    /// Elbow down (thesis k2 = −1).
-    Down,
-}
-
-/// The PUMA 560's configuration: named, or the thesis's k1, k2, k3.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PumaConfigurationSpec {
-    /// "left" (k1 = +1) or "right" (k1 = −1).
-    pub shoulder: Option<ShoulderSpec>,
-    /// "up" (k2 = +1) or "down" (k2 = −1).
-    pub elbow: Option<ElbowSpec>,
-    /// "no-flip" (k3 = +1) or "flip" (k3 = −1).
-    pub wrist: Option<WristSpec>,
-    /// The thesis's (k1, k2, k3), each ±1, instead of the names.
-    pub k: Option<Exactly<i32, 3>>,
-}
-
-/// A shoulder branch.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ShoulderSpec {
-    /// Lefty (k1 = +1).
-    Left,
-    /// Righty (k1 = −1).
-    Right,
-}
-
-/// A wrist branch.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum WristSpec {
-    /// θ5 ≥ 0 (k3 = +1).
-    NoFlip,
-    /// θ5 < 0 (k3 = −1).
-    Flip,
-}
-
-/// The SIR-1's configuration.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Sir1ConfigurationSpec {
-    /// "front" or "back": the arm reaching towards the target or over its base.
-    pub facing: FacingSpec,
-    /// "up" or "down".
-    pub elbow: ElbowSpec,
-}
-
-/// Which way the SIR-1 faces its target.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FacingSpec {
-    /// Towards the target.
-    Front,
-    /// Over the base, away from it.
-    Back,
-}
-
-/// The thesis's PUMA 560 dimensions, m.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Puma560DimensionSpec {
-    /// Forearm offset (DH a3).
-    pub l0: f64,
-    /// Shoulder height (DH d1).
-    pub l1: f64,
-    /// Upper arm (DH a2).
-    pub l2: f64,
-    /// Elbow to wrist centre.
-    pub l3: f64,
-    /// Wrist centre to flange (DH d6).
-    pub l4: f64,
-    /// Shoulder offset.
-    pub d1: f64,
-    /// Forearm offset back towards the trunk.
-    pub d2: f64,
-}
-
-/// The classic DH dimensions of the PUMA 560, m.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Puma560DhDimensionSpec {
-    /// d1.
-    pub d1: f64,
-    /// a2.
-    pub a2: f64,
-    /// d3.
-    pub d3: f64,
-    /// a3.
-    pub a3: f64,
-    /// d4.
-    pub d4: f64,
-    /// d6.
-    pub d6: f64,
 }
 
 /// The motion, by `kind`.
@@ -300,8 +261,22 @@ pub enum PathSpec {
     Avoid(AvoidSpec),
 }
 
-/// The values of `path.kind`.
+/// The values of `path.kind`, in the order of [`PathSpec`]'s variants.
 pub const PATH_KINDS: [&str; 5] = ["line", "corners", "thesis-cycloid", "joints", "avoid"];
+
+impl PathSpec {
+    /// The kind's tag in a job (`path.kind`).
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        PATH_KINDS[match self {
+            Self::Line(_) => 0,
+            Self::Corners(_) => 1,
+            Self::ThesisCycloid(_) => 2,
+            Self::Joints(_) => 3,
+            Self::Avoid(_) => 4,
+        }]
+    }
+}
 
 /// A straight line.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]

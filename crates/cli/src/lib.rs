@@ -35,16 +35,20 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod arm;
 pub mod build;
 mod command;
 pub mod error;
 pub mod examples;
 pub mod export;
+pub mod fields;
 pub mod job;
 pub mod law;
 pub mod load;
+pub mod outcome;
 pub mod plan;
 pub mod progress;
+pub mod request;
 
 pub use command::{Cli, Command, OUTPUT_FILES, Rendered, main, render_text, run};
 pub use error::CliError;

@@ -9,7 +9,7 @@ use serde::de::IntoDeserializer;
 use toml::Spanned;
 use toml::de::{DeString, DeTable, DeValue};
 
-use crate::job::{ARM_MODELS, ArmSpec, Job, JobRest, PATH_KINDS, PathSpec};
+use crate::job::{ARM_MODELS, ArmModel, ArmSpec, Job, JobRest, PATH_KINDS, PathSpec};
 
 /// Where in the job text something is: 1-based line and column (in characters).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -90,17 +90,18 @@ pub fn parse_job(text: &str) -> Result<Job, ParseError> {
     let arm = take_tagged(text, root.get_mut(), "arm", "model", &ARM_MODELS, &whole)?;
     let path = take_tagged(text, root.get_mut(), "path", "kind", &PATH_KINDS, &whole)?;
     let rest: JobRest = deserialize(text, "", root)?;
-    let arm = match arm.tag.as_str() {
-        "planar-2r" => ArmSpec::Planar2R(deserialize(text, "arm", arm.body)?),
-        "puma560" => ArmSpec::Puma560(deserialize(text, "arm", arm.body)?),
-        "puma560-dh" => ArmSpec::Puma560Dh(deserialize(text, "arm", arm.body)?),
-        _ => ArmSpec::Sir1(deserialize(text, "arm", arm.body)?),
+    let arm = match ArmModel::ALL[arm.tag] {
+        ArmModel::Planar2R => ArmSpec::Planar2R(deserialize(text, "arm", arm.body)?),
+        ArmModel::Puma560 => ArmSpec::Puma560(deserialize(text, "arm", arm.body)?),
+        ArmModel::Puma560Dh => ArmSpec::Puma560Dh(deserialize(text, "arm", arm.body)?),
+        ArmModel::Sir1 => ArmSpec::Sir1(deserialize(text, "arm", arm.body)?),
     };
-    let path = match path.tag.as_str() {
-        "line" => PathSpec::Line(deserialize(text, "path", path.body)?),
-        "corners" => PathSpec::Corners(deserialize(text, "path", path.body)?),
-        "thesis-cycloid" => PathSpec::ThesisCycloid(deserialize(text, "path", path.body)?),
-        "joints" => PathSpec::Joints(deserialize(text, "path", path.body)?),
+    // The index of the kind in PATH_KINDS, which lists PathSpec's variants in order.
+    let path = match path.tag {
+        0 => PathSpec::Line(deserialize(text, "path", path.body)?),
+        1 => PathSpec::Corners(deserialize(text, "path", path.body)?),
+        2 => PathSpec::ThesisCycloid(deserialize(text, "path", path.body)?),
+        3 => PathSpec::Joints(deserialize(text, "path", path.body)?),
         _ => PathSpec::Avoid(deserialize(text, "path", path.body)?),
     };
     Ok(Job {
@@ -116,9 +117,10 @@ pub fn parse_job(text: &str) -> Result<Job, ParseError> {
     })
 }
 
-/// A tagged table taken out of the root: its tag (one of the known ones) and the rest.
+/// A tagged table taken out of the root: its tag (an index into the known ones) and the
+/// rest.
 struct Tagged<'i> {
-    tag: String,
+    tag: usize,
     body: Spanned<DeValue<'i>>,
 }
 
@@ -179,17 +181,14 @@ fn take_tagged<'i>(
             ),
         ));
     };
-    if !known.contains(&found) {
+    let Some(index) = known.iter().position(|k| *k == found) else {
         return Err(error(
             field,
             &tag_span,
             format!("unknown {tag} `{found}`, expected one of {choices}"),
         ));
-    }
-    Ok(Tagged {
-        tag: found.to_owned(),
-        body,
-    })
+    };
+    Ok(Tagged { tag: index, body })
 }
 
 /// A key to look a table entry up by (spans take no part in comparisons).

@@ -800,3 +800,37 @@ fn more_values_are_refused_by_their_own_field() {
         &["invalid field `tracking.motor[0].gear_ratio`", "got 0"],
     );
 }
+
+/// `configuration = "run"` (the usual toolbox's letters: righty, elbow up, its `n`, which is
+/// knotpath's flip) is the thesis's k = [−1, 1, −1]: `check` says the same of both; a code
+/// that is not one is refused at the field, naming it.
+#[test]
+fn a_puma_configuration_may_be_the_toolbox_letters() {
+    let check = |job: &str| {
+        let dir = tempfile::tempdir().expect("temporary directory");
+        std::fs::write(dir.path().join("job.toml"), job).expect("job written");
+        knotpath_in(dir.path(), &["check", "job.toml"])
+    };
+    let by_k = check(CYCLOID);
+    let by_code = check(&replace(
+        CYCLOID,
+        "configuration = { k = [-1, 1, -1] }",
+        "configuration = \"run\"",
+    ));
+    assert_eq!(by_k.code, Some(0), "{}", by_k.stderr);
+    assert_eq!(by_code.code, Some(0), "{}", by_code.stderr);
+    assert_eq!(by_code.stdout, by_k.stdout);
+    assert!(by_k.stdout.contains("ok: job"), "{}", by_k.stdout);
+    invalid(
+        &replace(
+            CYCLOID,
+            "configuration = { k = [-1, 1, -1] }",
+            "configuration = \"rux\"",
+        ),
+        &[
+            "invalid field `arm.configuration`",
+            "\"rux\"",
+            "l or r (shoulder), u or d (elbow), n or f (wrist)",
+        ],
+    );
+}

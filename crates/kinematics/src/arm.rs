@@ -5,6 +5,8 @@ use std::f64::consts::{PI, TAU};
 use std::fmt::Debug;
 use std::ops::Deref;
 
+use nalgebra::Isometry3;
+
 use crate::error::{KinematicsError, Singularity, finite};
 
 /// Most inverse-kinematics solutions any arm of the crate has (the PUMA 560's eight).
@@ -24,10 +26,18 @@ pub trait Arm {
     type Target;
     /// The named branches of the inverse (shoulder, elbow, wrist).
     type Configuration: Copy + Debug + Default + Eq;
+    /// Whether [`Arm::Target`] holds an orientation that the inverse kinematics follows (the
+    /// PUMA 560's full pose), rather than a position only (the SIR-1, the planar 2R).
+    const ORIENTED: bool = false;
 
     /// Forward kinematics. Total on finite input; non-finite angles give a non-finite target
     /// (use [`Arm::checked_forward`] to be told instead).
     fn forward(&self, joints: &Self::Joints) -> Self::Target;
+
+    /// The tool frame in base coordinates, the same kind of value for every arm: the
+    /// PUMA 560's flange pose (its [`Arm::forward`]), the SIR-1's tip frame, the planar 2R's
+    /// tip in the plane z = 0 turned about z by θ1 + θ2. Total on finite input.
+    fn tool_pose(&self, joints: &Self::Joints) -> Isometry3<f64>;
 
     /// The joint vector reaching `target` in the given configuration, brought inside the joint
     /// limits by multiples of 2π where possible.
@@ -222,6 +232,8 @@ pub(crate) const JOINT_NAMES: [&str; 6] = [
 
 /// The closed range a revolute joint may move in, radians.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct JointLimits {
     /// Smallest angle allowed.
     pub lower: f64,

@@ -4,6 +4,8 @@ use std::fmt;
 
 use thiserror::Error;
 
+use crate::configuration::ConfigurationCode;
+
 /// Everything that can make a kinematics call fail.
 ///
 /// Each variant names the offending value, so the message alone says what to fix.
@@ -76,6 +78,25 @@ pub enum KinematicsError {
         kind: &'static str,
         /// The value given.
         value: f64,
+    },
+
+    /// A joint vector given as a slice (to a [`DynArm`](crate::DynArm)) has the wrong
+    /// number of angles.
+    #[error("{given} joint angles given, the arm has {expected} joints")]
+    JointCount {
+        /// The arm's number of joints.
+        expected: usize,
+        /// The number given.
+        given: usize,
+    },
+
+    /// A configuration code (the three letters of the usual toolbox, "ruf") is not one.
+    #[error("configuration code {code:?}: {problem}")]
+    InvalidConfigurationCode {
+        /// The code given (its first 16 characters).
+        code: ConfigurationCode,
+        /// What is wrong with it.
+        problem: &'static str,
     },
 
     /// An arm-configuration parameter (k1, k2 or k3) was not +1 or −1.

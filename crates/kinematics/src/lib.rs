@@ -13,7 +13,9 @@
 //! - [`Sir1`]: the three-joint SIR-1 of the obstacle-avoidance paper, with the positions of all
 //!   its joints for collision checks.
 //!
-//! Every arm implements [`Arm`], which the Cartesian approximation is generic over. Units are
+//! Every arm implements [`Arm`], which the Cartesian approximation is generic over, and
+//! through it [`DynArm`], the object-safe face (joint slices, the tool frame as an
+//! `Isometry3`) for code that holds one arm value whatever its kind. Units are
 //! SI: metres and radians. Bad input is a [`KinematicsError`], never a panic: non-finite
 //! numbers, unreachable targets (with by how much), singular targets, joint limits.
 //!
@@ -37,9 +39,12 @@
 
 mod arm;
 mod configuration;
+mod dyn_arm;
 mod error;
 mod planar_2r;
 pub mod puma560;
+#[cfg(feature = "serde")]
+mod serde_impls;
 mod sir1;
 mod trig;
 mod two_link;
@@ -48,7 +53,8 @@ mod wrist;
 pub use arm::{
     Arm, JointLimits, MAX_SOLUTIONS, SingularityMargins, Solution, Solutions, exceeds, wrap_angle,
 };
-pub use configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
+pub use configuration::{ConfigurationCode, Elbow, Puma560Configuration, Shoulder, Wrist};
+pub use dyn_arm::{DynArm, joint_vector};
 pub use error::{Boundary, KinematicsError, Singularity};
 pub use planar_2r::Planar2R;
 pub use puma560::{

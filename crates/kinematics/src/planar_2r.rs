@@ -4,7 +4,9 @@
 //! X = l1 cos θ1 + l2 cos(θ1 + θ2), Y = l1 sin θ1 + l2 sin(θ1 + θ2); θ1 from the X axis, θ2
 //! relative to the first link, both counter-clockwise.
 
-use nalgebra::{Isometry2, Matrix2, Point2, Vector2};
+use nalgebra::{
+    Isometry2, Isometry3, Matrix2, Point2, Translation3, UnitQuaternion, Vector2, Vector3,
+};
 
 use crate::arm::{
     Arm, JointLimits, RateLimits, SingularityMargins, Solutions, check_limits, fit_or_fail,
@@ -158,6 +160,15 @@ impl Arm for Planar2R {
 
     fn forward(&self, joints: &[f64; 2]) -> Point2<f64> {
         self.tip(joints)
+    }
+
+    /// [`Planar2R::pose`] in space: the tip at z = 0, turned about z by θ1 + θ2.
+    fn tool_pose(&self, joints: &[f64; 2]) -> Isometry3<f64> {
+        let pose = self.pose(joints);
+        Isometry3::from_parts(
+            Translation3::new(pose.translation.x, pose.translation.y, 0.0),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), pose.rotation.angle()),
+        )
     }
 
     fn inverse(&self, target: &Point2<f64>, elbow: Elbow) -> Result<[f64; 2], KinematicsError> {

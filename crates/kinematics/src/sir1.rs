@@ -24,6 +24,8 @@ use crate::two_link;
 
 /// Which way the arm plane faces the target.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Facing {
     /// θ1 = atan2(y, x): the arm reaches out towards the target (the paper's solution).
     #[default]
@@ -34,6 +36,8 @@ pub enum Facing {
 
 /// A SIR-1 arm configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Sir1Configuration {
     /// Front or back.
     pub facing: Facing,
@@ -228,6 +232,11 @@ impl Arm for Sir1 {
 
     fn forward(&self, joints: &[f64; 3]) -> Point3<f64> {
         self.tip(joints)
+    }
+
+    /// [`Sir1::tip_frame`].
+    fn tool_pose(&self, joints: &[f64; 3]) -> Isometry3<f64> {
+        self.tip_frame(joints)
     }
 
     fn inverse(

@@ -15,6 +15,11 @@
 //! | [`pipeline`] | (here) | Cartesian path → knots → joint splines → tracking, with one report |
 //! | [`slides`] | (here) | the slides' worked examples from their stated conditions, and the parameters the slides leave out |
 //!
+//! The geometry types of the API are nalgebra's, re-exported as [`nalgebra`] so that a user
+//! needs no dependency of their own (`use knotpath::nalgebra::Isometry3;`). With the `serde`
+//! feature the member crates' plain data (dimensions, configurations, tolerances, settings,
+//! motors, obstacles) is `Serialize` and `Deserialize`.
+//!
 //! Take only what you need: `knotpath = { version = "0.1", default-features = false,
 //! features = ["splines"] }` brings the splines (and the profiles they are built on) and
 //! nothing else; or depend on a member crate directly.
@@ -42,6 +47,10 @@
 //! assert!(thesis.report.spline_deviation.orientation > 5.0 * THESIS_TOLERANCES.orientation);
 //! # Ok::<(), knotpath::pipeline::PipelineError>(())
 //! ```
+
+/// nalgebra, whose types (`Isometry3`, `Point3`, `UnitQuaternion`, …) the API takes and
+/// gives.
+pub use nalgebra;
 
 #[cfg(feature = "avoidance")]
 pub use knotpath_avoidance as avoidance;

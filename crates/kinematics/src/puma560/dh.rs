@@ -62,6 +62,8 @@ pub fn dh_chain<const N: usize>(links: &[DhLink; N], q: &[f64; N]) -> Isometry3<
 
 /// The non-zero DH dimensions of a PUMA 560, metres.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Puma560DhDimensions {
     /// d1: base to shoulder height.
     pub d1: f64,
@@ -394,10 +396,16 @@ impl Arm for Puma560Dh {
     const JOINTS: usize = 6;
     type Joints = [f64; 6];
     type Target = Isometry3<f64>;
+    const ORIENTED: bool = true;
     type Configuration = Puma560Configuration;
 
     fn forward(&self, joints: &[f64; 6]) -> Isometry3<f64> {
         Puma560Dh::forward(self, joints)
+    }
+
+    /// The flange pose, as [`Arm::forward`].
+    fn tool_pose(&self, joints: &[f64; 6]) -> Isometry3<f64> {
+        Arm::forward(self, joints)
     }
 
     fn inverse(

@@ -33,6 +33,8 @@ use super::{
 
 /// The thesis's link dimensions, metres, under the thesis's symbols (figures 2 to 5).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Puma560Dimensions {
     /// l0: offset between the centrelines of the forearm's two parts (DH a3).
     pub l0: f64,
@@ -484,10 +486,16 @@ impl Arm for Puma560 {
     const JOINTS: usize = 6;
     type Joints = [f64; 6];
     type Target = Isometry3<f64>;
+    const ORIENTED: bool = true;
     type Configuration = Puma560Configuration;
 
     fn forward(&self, joints: &[f64; 6]) -> Isometry3<f64> {
         Puma560::forward(self, joints)
+    }
+
+    /// The flange pose, as [`Arm::forward`].
+    fn tool_pose(&self, joints: &[f64; 6]) -> Isometry3<f64> {
+        Arm::forward(self, joints)
     }
 
     fn inverse(

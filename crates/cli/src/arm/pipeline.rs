@@ -1,0 +1,93 @@
+//! The pipeline on a Cartesian path, for an arm of any kind, and its failures in the job's
+//! terms.
+
+use knotpath::cartesian::{CartesianError, TaskTarget};
+use knotpath::kinematics::Arm;
+use knotpath::pipeline::{Pipeline, PipelineError};
+use knotpath::profiles::Profile;
+
+use super::{CartesianPlan, CartesianRequest, Motors};
+use crate::outcome::{KnotRow, PlanError, PlanFailure, failure};
+
+/// The pipeline on a Cartesian path, with the motors if any; the knots carry the path's
+/// orientation where the arm follows it, the arm's own tool orientation otherwise.
+pub(super) fn plan<A>(
+    arm: &A,
+    configuration: A::Configuration,
+    request: &CartesianRequest,
+    tracking: Option<&Motors>,
+) -> Result<CartesianPlan, PlanError>
+where
+    A: Arm,
+    A::Target: TaskTarget,
+{
+    let mut pipeline = Pipeline::new(arm, configuration, &*request.path, request.tolerances)
+        .settings(request.settings)
+        .spline(request.spline)
+        .end_states(request.ends.clone())
+        .checks(request.checks)
+        .check_samples(request.check_samples);
+    if let Some((motors, settings)) = tracking {
+        pipeline = pipeline.motors(motors, *settings);
+    }
+    let plan = pipeline.plan().map_err(|e| match e {
+        // The path, not the planner: the arm cannot follow it between the instants the
+        // reach check tried, or it stops where it must move.
+        PipelineError::Cartesian(
+            e @ (CartesianError::Kinematics { .. }
+            | CartesianError::JointJump { .. }
+            | CartesianError::Stationary { .. }
+            | CartesianError::NonFinitePath { .. }
+            | CartesianError::OffPlane { .. }),
+        ) => PlanError::Failure(PlanFailure {
+            stage: "the knot placement",
+            field: Some("path"),
+            message: e.to_string(),
+        }),
+        // The path itself, found between the instants the check tries.
+        e @ PipelineError::NearSingularity { .. } => PlanError::Failure(PlanFailure {
+            stage: "the pipeline",
+            field: Some("path"),
+            message: e.to_string(),
+        }),
+        e @ PipelineError::Cartesian(
+            CartesianError::TooManyKnots { .. } | CartesianError::KnotCapReached { .. },
+        ) => PlanError::Failure(PlanFailure {
+            stage: "the pipeline",
+            field: Some("tolerances.max_knots"),
+            message: e.to_string(),
+        }),
+        e @ PipelineError::ToleranceNotMet { .. } => PlanError::Failure(PlanFailure {
+            stage: "the pipeline",
+            field: Some("tolerances"),
+            message: e.to_string(),
+        }),
+        e => failure("the pipeline", e),
+    })?;
+    let knots = plan
+        .knots
+        .iter()
+        .map(|k| KnotRow {
+            time: k.time,
+            position: k.pose.translation.vector,
+            // The path's orientation where the arm follows it; a position-only arm's own.
+            rotation: if A::Target::ORIENTED {
+                k.pose.rotation
+            } else {
+                arm.tool_pose(&k.joints).rotation
+            },
+            joints: k.joints.as_ref().to_vec(),
+            note: None,
+        })
+        .collect();
+    let report = plan.report.to_string();
+    Ok(CartesianPlan {
+        profiles: plan
+            .splines
+            .into_iter()
+            .map(|s| Box::new(s) as Box<dyn Profile>)
+            .collect(),
+        knots,
+        report,
+    })
+}
