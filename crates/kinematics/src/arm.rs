@@ -210,6 +210,25 @@ macro_rules! rate_limit_setters {
 }
 pub(crate) use rate_limit_setters;
 
+/// [`Arm::limits`], [`Arm::velocity_limits`] and [`Arm::acceleration_limits`] of an arm type
+/// that stores them in `limits` and `rates: RateLimits<N>` fields.
+macro_rules! stored_limits {
+    () => {
+        fn limits(&self) -> &[$crate::arm::JointLimits] {
+            &self.limits
+        }
+
+        fn velocity_limits(&self) -> &[f64] {
+            &self.rates.velocity
+        }
+
+        fn acceleration_limits(&self) -> &[f64] {
+            &self.rates.acceleration
+        }
+    };
+}
+pub(crate) use stored_limits;
+
 /// Checks a set of velocity or acceleration limits: each above zero (infinite for none).
 fn check_rate_limits(kind: &'static str, limits: &[f64]) -> Result<(), KinematicsError> {
     for (joint, &value) in limits.iter().enumerate() {

@@ -10,7 +10,7 @@ use nalgebra::{
 
 use crate::arm::{
     Arm, JointLimits, RateLimits, SingularityMargins, Solutions, check_limits, fit_or_fail,
-    fit_to_limits,
+    fit_to_limits, stored_limits,
 };
 use crate::configuration::Elbow;
 use crate::error::{KinematicsError, all_finite, positive};
@@ -196,17 +196,7 @@ impl Arm for Planar2R {
         }
     }
 
-    fn limits(&self) -> &[JointLimits] {
-        &self.limits
-    }
-
-    fn velocity_limits(&self) -> &[f64] {
-        &self.rates.velocity
-    }
-
-    fn acceleration_limits(&self) -> &[f64] {
-        &self.rates.acceleration
-    }
+    stored_limits!();
 
     /// The elbow's margin |sin θ2| (stretched or folded at 0); the 2R has no other.
     fn singularity_margins(&self, joints: &[f64; 2]) -> SingularityMargins {

@@ -16,7 +16,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::arm::{
     Arm, JointLimits, RateLimits, SingularityMargins, Solutions, check_limits, fit_or_fail,
-    fit_to_limits,
+    fit_to_limits, stored_limits,
 };
 use crate::configuration::Elbow;
 use crate::error::{KinematicsError, Singularity, all_finite, non_negative, positive};
@@ -278,17 +278,7 @@ impl Arm for Sir1 {
         Sir1Configuration::new(facing, if up { Elbow::Up } else { Elbow::Down })
     }
 
-    fn limits(&self) -> &[JointLimits] {
-        &self.limits
-    }
-
-    fn velocity_limits(&self) -> &[f64] {
-        &self.rates.velocity
-    }
-
-    fn acceleration_limits(&self) -> &[f64] {
-        &self.rates.acceleration
-    }
+    stored_limits!();
 
     /// The shoulder's margin: the tip's distance from the base axis, |a2 c2 + a3 c23|, over
     /// the reach a2 + a3 (θ1 is undetermined at 0); the elbow's: |sin θ3| (stretched or

@@ -49,6 +49,56 @@ pub const PUMA560_VELOCITY_LIMITS: [f64; 6] = radians([100.0, 95.0, 100.0, 150.0
 /// same table as [`PUMA560_VELOCITY_LIMITS`] (Lin, Chang and Luh 1983).
 pub const PUMA560_ACCELERATION_LIMITS: [f64; 6] = radians([45.0, 40.0, 75.0, 70.0, 90.0, 80.0]);
 
+/// `impl Arm` for a PUMA 560 model whose inherent `forward`, `inverse`, `inverse_all`,
+/// `configuration` and `singularity_margins` are the trait's, storing its limits as
+/// [`stored_limits`](crate::arm::stored_limits) expects.
+macro_rules! puma_arm {
+    ($model:ident) => {
+        impl $crate::arm::Arm for $model {
+            const JOINTS: usize = 6;
+            type Joints = [f64; 6];
+            type Target = Isometry3<f64>;
+            type Configuration = Puma560Configuration;
+            const ORIENTED: bool = true;
+
+            fn forward(&self, joints: &[f64; 6]) -> Isometry3<f64> {
+                $model::forward(self, joints)
+            }
+
+            /// The flange pose, as [`Arm::forward`](crate::Arm::forward).
+            fn tool_pose(&self, joints: &[f64; 6]) -> Isometry3<f64> {
+                $model::forward(self, joints)
+            }
+
+            fn inverse(
+                &self,
+                target: &Isometry3<f64>,
+                configuration: Puma560Configuration,
+            ) -> Result<[f64; 6], KinematicsError> {
+                $model::inverse(self, target, configuration)
+            }
+
+            fn inverse_all(
+                &self,
+                target: &Isometry3<f64>,
+            ) -> $crate::arm::Solutions<[f64; 6], Puma560Configuration> {
+                $model::inverse_all(self, target)
+            }
+
+            fn configuration(&self, joints: &[f64; 6]) -> Puma560Configuration {
+                $model::configuration(self, joints)
+            }
+
+            $crate::arm::stored_limits!();
+
+            fn singularity_margins(&self, joints: &[f64; 6]) -> $crate::arm::SingularityMargins {
+                $model::singularity_margins(self, joints)
+            }
+        }
+    };
+}
+pub(crate) use puma_arm;
+
 /// An isometry from a rotation matrix known to be orthonormal (to rounding) and a position.
 #[inline]
 pub(crate) fn isometry(rotation: Matrix3<f64>, position: Vector3<f64>) -> Isometry3<f64> {

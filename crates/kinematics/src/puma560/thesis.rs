@@ -18,7 +18,7 @@
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 
 use crate::arm::{
-    Arm, JointLimits, RateLimits, SingularityMargins, Solutions, check_limits, wrap_angle,
+    JointLimits, RateLimits, SingularityMargins, Solutions, check_limits, wrap_angle,
 };
 use crate::configuration::{Elbow, Puma560Configuration, Shoulder, Wrist};
 use crate::error::{KinematicsError, all_finite, finite, non_negative, positive};
@@ -28,7 +28,7 @@ use crate::wrist::{self, Keep};
 
 use super::{
     BendAxis, Branch, PUMA560_ACCELERATION_LIMITS, PUMA560_VELOCITY_LIMITS, PumaModel,
-    chain_rotation, double, isometry, offset_reach, transpose_times, z_axis,
+    chain_rotation, double, isometry, offset_reach, puma_arm, transpose_times, z_axis,
 };
 
 /// The thesis's link dimensions, metres, under the thesis's symbols (figures 2 to 5).
@@ -482,51 +482,4 @@ impl PumaModel for Puma560 {
     }
 }
 
-impl Arm for Puma560 {
-    const JOINTS: usize = 6;
-    type Joints = [f64; 6];
-    type Target = Isometry3<f64>;
-    const ORIENTED: bool = true;
-    type Configuration = Puma560Configuration;
-
-    fn forward(&self, joints: &[f64; 6]) -> Isometry3<f64> {
-        Puma560::forward(self, joints)
-    }
-
-    /// The flange pose, as [`Arm::forward`].
-    fn tool_pose(&self, joints: &[f64; 6]) -> Isometry3<f64> {
-        Arm::forward(self, joints)
-    }
-
-    fn inverse(
-        &self,
-        target: &Isometry3<f64>,
-        configuration: Puma560Configuration,
-    ) -> Result<[f64; 6], KinematicsError> {
-        Puma560::inverse(self, target, configuration)
-    }
-
-    fn inverse_all(&self, target: &Isometry3<f64>) -> Solutions<[f64; 6], Puma560Configuration> {
-        Puma560::inverse_all(self, target)
-    }
-
-    fn configuration(&self, joints: &[f64; 6]) -> Puma560Configuration {
-        Puma560::configuration(self, joints)
-    }
-
-    fn limits(&self) -> &[JointLimits] {
-        &self.limits
-    }
-
-    fn velocity_limits(&self) -> &[f64] {
-        &self.rates.velocity
-    }
-
-    fn acceleration_limits(&self) -> &[f64] {
-        &self.rates.acceleration
-    }
-
-    fn singularity_margins(&self, joints: &[f64; 6]) -> SingularityMargins {
-        Puma560::singularity_margins(self, joints)
-    }
-}
+puma_arm!(Puma560);
