@@ -6,7 +6,7 @@ use knotpath_kinematics::KinematicsError;
 use knotpath_splines::SplineError;
 use thiserror::Error;
 
-use crate::planner::Mode;
+use crate::mode::Mode;
 
 /// Which end of a motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

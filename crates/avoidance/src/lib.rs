@@ -42,6 +42,7 @@ mod adjust;
 mod clearance;
 pub mod distance;
 mod error;
+mod mode;
 mod obstacle;
 pub mod paper;
 pub mod plane;
@@ -53,8 +54,9 @@ pub use clearance::{
     MIN_VERIFY_SAMPLES, PoseClearance, Verification, pose_clearance, verify,
 };
 pub use error::{AvoidanceError, End, Failure};
+pub use mode::{Mode, ModeChoice};
 pub use obstacle::{Cube, Obstacle, Sphere};
 pub use planner::{
-    Adjustment, DEFAULT_MARGIN_RATIO, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES,
-    Mode, ModeChoice, Plan, Settings, ViaPoint, plan, plan_points, straight_path,
+    Adjustment, AvoidancePlan, DEFAULT_MARGIN_RATIO, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION,
+    MIN_SAMPLES, Settings, ViaPoint, plan, plan_points, straight_path,
 };

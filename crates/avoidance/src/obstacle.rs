@@ -8,7 +8,14 @@ use crate::distance::{segment_cube_signed_distance, segment_point_distance};
 use crate::error::{AvoidanceError, finite, positive};
 
 /// A sphere: centre and radius (m).
+///
+/// With the `serde` feature: `{"centre": [x, y, z], "radius": R}`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub struct Sphere {
     /// The centre.
     pub centre: Point3<f64>,

@@ -18,14 +18,13 @@
 //! plan is returned only if its certified clearance is non-negative; otherwise the mode's
 //! [`Failure`](crate::Failure) says why.
 
-use std::fmt;
-
 use knotpath_kinematics::{Arm, Sir1, Sir1Configuration};
 use knotpath_splines::ViaPointTrajectory;
 use nalgebra::Point3;
 
 use crate::clearance::{Verification, pose_clearance, verify};
 use crate::error::{AvoidanceError, End, positive};
+use crate::mode::{Mode, ModeChoice};
 use crate::obstacle::Obstacle;
 use crate::search::{Found, Problem};
 
@@ -46,39 +45,13 @@ pub const MIN_DURATION: f64 = 1e-6;
 /// The longest duration accepted (s).
 pub const MAX_DURATION: f64 = 1e6;
 
-/// The paper's two modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Mode {
-    /// Mode 1: change θ1, going around the sphere beside it.
-    Around,
-    /// Mode 0: change θ2 and θ3, going over the sphere.
-    Over,
-}
-
-impl fmt::Display for Mode {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Around => "1 (around, by θ1)",
-            Self::Over => "0 (over, by θ2 and θ3)",
-        })
-    }
-}
-
-/// Which mode to use (the paper's step 2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum ModeChoice {
-    /// Decide from the straight path: if, while the arm cuts the sphere, θ1 crosses the
-    /// centre's azimuth (the arm sweeps through the obstacle), go over (mode 0), since no
-    /// change of θ1 alone can pass; otherwise go around (mode 1). If that mode fails, try the
-    /// other.
-    #[default]
-    Auto,
-    /// Only this mode.
-    Only(Mode),
-}
-
 /// How to plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(default, deny_unknown_fields)
+)]
 pub struct Settings {
     /// The mode.
     pub mode: ModeChoice,
@@ -138,9 +111,10 @@ pub struct ViaPoint {
     pub adjustment: Adjustment,
 }
 
-/// A planned motion.
+/// A motion planned around the obstacle: its via points, the trajectory through them and its
+/// certified check, beside the straight path it replaces.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Plan {
+pub struct AvoidancePlan {
     /// The mode that produced it; `None` if the straight path was already clear.
     pub mode: Option<Mode>,
     /// Mode 0 only: the paper's per-sample lift jumped from one side of the sphere to the
@@ -197,7 +171,7 @@ pub fn plan(
     start: [f64; 3],
     goal: [f64; 3],
     settings: &Settings,
-) -> Result<Plan, AvoidanceError> {
+) -> Result<AvoidancePlan, AvoidanceError> {
     let problem = Problem::new(arm, obstacle, start, goal, settings)?;
     let straight = verify(arm, obstacle, &problem.straight, settings.verify_samples)?;
     if !problem.any_sample_collides() && straight.is_clear() {
@@ -237,7 +211,7 @@ pub fn plan(
 }
 
 /// The straight path as the plan.
-fn unadjusted(problem: &Problem<'_>, straight: Verification) -> Plan {
+fn unadjusted(problem: &Problem<'_>, straight: Verification) -> AvoidancePlan {
     let via_points = [0.0, problem.duration()]
         .map(|time| {
             let joints = problem.straight_at(time);
@@ -249,7 +223,7 @@ fn unadjusted(problem: &Problem<'_>, straight: Verification) -> Plan {
             }
         })
         .to_vec();
-    Plan {
+    AvoidancePlan {
         mode: None,
         held: false,
         via_points,
@@ -264,8 +238,13 @@ fn unadjusted(problem: &Problem<'_>, straight: Verification) -> Plan {
 }
 
 /// A plan from a successful attempt.
-fn assemble(mode: Mode, found: Found, problem: &Problem<'_>, straight: Verification) -> Plan {
-    Plan {
+fn assemble(
+    mode: Mode,
+    found: Found,
+    problem: &Problem<'_>,
+    straight: Verification,
+) -> AvoidancePlan {
+    AvoidancePlan {
         mode: Some(mode),
         held: found.held,
         via_points: found.via_points,
@@ -293,7 +272,7 @@ pub fn plan_points(
     p0: &Point3<f64>,
     pf: &Point3<f64>,
     settings: &Settings,
-) -> Result<Plan, AvoidanceError> {
+) -> Result<AvoidancePlan, AvoidanceError> {
     let starts = clear_solutions(arm, obstacle, p0, End::Start)?;
     let goals = clear_solutions(arm, obstacle, pf, End::Goal)?;
     let mut pairs: Vec<_> = starts

@@ -7,11 +7,12 @@ use knotpath_splines::ViaPointTrajectory;
 use crate::adjust::{Adjuster, Lift, facing_offset, min};
 use crate::clearance::{Verification, pose_clearance, sphere_clearances, verify};
 use crate::error::{AvoidanceError, End, Failure, non_negative, positive};
+use crate::mode::Mode;
 use crate::obstacle::Obstacle;
 use crate::plane::theta1_half_range;
 use crate::planner::{
     Adjustment, DEFAULT_MARGIN_RATIO, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES,
-    Mode, Settings, ViaPoint, straight_path,
+    Settings, ViaPoint, straight_path,
 };
 
 /// Samples per via interval when looking for the intervals to halve.

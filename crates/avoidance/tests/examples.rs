@@ -7,14 +7,15 @@ mod common;
 use common::{brute_along, example_joints, fmt, front};
 use knotpath_avoidance::plane::ArmPlane;
 use knotpath_avoidance::{
-    Adjustment, AvoidanceError, Failure, Mode, ModeChoice, Plan, Settings, paper, plan, plan_points,
+    Adjustment, AvoidanceError, AvoidancePlan, Failure, Mode, ModeChoice, Settings, paper, plan,
+    plan_points,
 };
 use knotpath_kinematics::{Elbow, Sir1Configuration};
 
 /// Instants of the independent check.
 const BRUTE_SAMPLES: usize = 5000;
 
-fn report(plan: &Plan) -> String {
+fn report(plan: &AvoidancePlan) -> String {
     let mut out = format!(
         "mode {:?}, {} via points, {} refinements, margin {} m\n",
         plan.mode,
@@ -59,7 +60,7 @@ fn report(plan: &Plan) -> String {
 }
 
 /// The checks every example's plan must pass, with the trajectory's brute-force minimum.
-fn check(plan: &Plan) {
+fn check(plan: &AvoidancePlan) {
     let arm = paper::arm();
     let obstacle = paper::obstacle().expect("the paper's obstacle");
     // The straight path collides: negative clearance, to the sphere and to the cube.

@@ -7,16 +7,19 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use knotpath_cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_SEGMENTATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath_cartesian::{
-    CartesianPath, KnotCheck, KnotSearch, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES,
-    ThesisCycloid, approximate, min_polygon_sides, segment_by_curvature, thesis_arm,
+    CartesianPath, KnotCheck, KnotSearch, Settings, ThesisCycloid, approximate, min_polygon_sides,
+    segment_by_curvature,
 };
 
 fn whole(c: &mut Criterion) {
     let arm = thesis_arm();
     let path = ThesisCycloid::thesis();
     let mut g = c.benchmark_group("thesis cycloid, whole approximation");
-    let default = Settings::default();
+    let default = thesis_settings();
     for (name, check, search, samples) in [
         (
             "the thesis's procedure (midpoint check; 7 dense samples reported)",
@@ -31,7 +34,7 @@ fn whole(c: &mut Criterion) {
             1,
         ),
         (
-            "dense check (the default settings)",
+            "dense check (the default settings, the thesis's segmentation)",
             KnotCheck::Dense,
             KnotSearch::Bisection,
             default.dense_samples,
@@ -75,10 +78,10 @@ fn stages(c: &mut Criterion) {
     let arm = thesis_arm();
     let mut g = c.benchmark_group("thesis cycloid, stages");
     g.bench_function("segmentation (section 3.2)", |b| {
-        b.iter(|| segment_by_curvature(black_box(&path), THESIS_TOLERANCES.curvature, 2))
+        b.iter(|| segment_by_curvature(black_box(&path), Some(THESIS_SEGMENTATION.curvature), 2))
     });
     g.bench_function("N* (eq 17)", |b| {
-        b.iter(|| min_polygon_sides(black_box(THESIS_TOLERANCES.polygon_area)))
+        b.iter(|| min_polygon_sides(black_box(THESIS_SEGMENTATION.polygon_area)))
     });
     g.bench_function("path pose", |b| {
         b.iter(|| black_box(&path).pose(black_box(0.37)))

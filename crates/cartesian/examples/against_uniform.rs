@@ -6,10 +6,13 @@
 //!
 //! `cargo run --release -p knotpath-cartesian --example against_uniform`
 
+use knotpath_cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_SEGMENTATION, THESIS_TOLERANCES, thesis_arm,
+};
 use knotpath_cartesian::{
-    CartesianError, CartesianPath, CornerPath, KnotSearch, Settings, THESIS_CONFIGURATION,
-    THESIS_TOLERANCES, TaskTarget, ThesisCycloid, Tolerances, approximate, dense_deviation,
-    thesis_arm, uniform_intervals_for, uniform_knots,
+    CartesianError, CartesianPath, CornerPath, KnotSearch, Segmentation, SegmentationTolerances,
+    Settings, TaskTarget, ThesisCycloid, Tolerances, approximate, dense_deviation,
+    uniform_intervals_for, uniform_knots,
 };
 use knotpath_kinematics::{Arm, Elbow, Planar2R};
 use nalgebra::{Point3, UnitQuaternion};
@@ -19,7 +22,7 @@ fn compare<A, P>(
     arm: &A,
     configuration: A::Configuration,
     path: &P,
-    tolerances: &Tolerances,
+    (tolerances, segmentation): (&Tolerances, SegmentationTolerances),
 ) -> Result<(), CartesianError>
 where
     A: Arm,
@@ -29,6 +32,7 @@ where
     for search in [KnotSearch::Bisection, KnotSearch::Scaled] {
         let settings = Settings {
             search,
+            segmentation: Segmentation::given(segmentation),
             ..Settings::default()
         };
         let plan = approximate(arm, configuration, path, tolerances, &settings)?;
@@ -62,7 +66,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &thesis_arm(),
         THESIS_CONFIGURATION,
         &ThesisCycloid::thesis(),
-        &THESIS_TOLERANCES,
+        (&THESIS_TOLERANCES, THESIS_SEGMENTATION),
     )?;
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
     for n in [33, 66, 132] {
@@ -87,14 +91,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Point3::new(0.05, 0.3, 0.0),
     ];
     let corner = CornerPath::new(&points, &[0.0, 1.0, 2.0], 0.02, UnitQuaternion::identity())?;
-    let tolerances = Tolerances {
+    let tolerances = Tolerances::new(1e-4, 1.0);
+    let segmentation = SegmentationTolerances {
         curvature: 1.0,
         polygon_area: 0.01,
         angle: 0.01,
-        position: 1e-4,
-        orientation: 1.0,
     };
     let arm = Planar2R::new(0.25, 0.25)?;
-    compare("2R corner path", &arm, Elbow::Down, &corner, &tolerances)?;
+    compare(
+        "2R corner path",
+        &arm,
+        Elbow::Down,
+        &corner,
+        (&tolerances, segmentation),
+    )?;
     Ok(())
 }

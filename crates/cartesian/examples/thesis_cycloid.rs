@@ -5,10 +5,10 @@
 //!
 //! `cargo run --release -p knotpath-cartesian --example thesis_cycloid`
 
-use knotpath_cartesian::{
-    CartesianPath, KnotCheck, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid,
-    approximate, thesis_arm,
+use knotpath_cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 };
+use knotpath_cartesian::{CartesianPath, KnotCheck, Settings, ThesisCycloid, approximate};
 
 fn main() -> Result<(), knotpath_cartesian::CartesianError> {
     let path = ThesisCycloid::thesis();
@@ -34,7 +34,7 @@ fn main() -> Result<(), knotpath_cartesian::CartesianError> {
     for check in [KnotCheck::Midpoint, KnotCheck::Dense] {
         let settings = Settings {
             check,
-            ..Settings::default()
+            ..thesis_settings()
         };
         let plan = approximate(
             &arm,

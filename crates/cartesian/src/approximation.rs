@@ -6,10 +6,10 @@ use knotpath_kinematics::Arm;
 
 use crate::error::{CartesianError, increasing, interval};
 use crate::knots::{DeviationReport, Knot, Problem, knot_joint, knot_times};
-use crate::options::{KnotCheck, Settings, Tolerances};
+use crate::options::{KnotCheck, SegmentationTolerances, Settings, Tolerances};
 use crate::path::CartesianPath;
 use crate::polygon::{LineSegment, approximate_segment, min_polygon_sides};
-use crate::segmentation::{PathSegment, segment_by_curvature};
+use crate::segmentation::{PathSegment, segments};
 use crate::target::TaskTarget;
 
 /// The knot table and the report of one approximation.
@@ -39,6 +39,9 @@ impl<J: AsRef<[f64]>> Approximation<J> {
 /// The report of an approximation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ApproximationReport {
+    /// ε1, E and ε2 as used: given in [`Settings::segmentation`] or derived from the path
+    /// (`None` from [`knots_on_lines`], which does not segment).
+    pub segmentation: Option<SegmentationTolerances>,
     /// The path segments of nearly constant curvature (section 3.2).
     pub segments: Vec<PathSegment>,
     /// The line segments approximating them (section 3.3).
@@ -101,16 +104,17 @@ where
     P: CartesianPath + ?Sized,
 {
     check_inputs(path, tolerances, settings)?;
-    let sides = min_polygon_sides(tolerances.polygon_area)?;
+    let segmentation = settings.segmentation.resolve(path)?;
+    let sides = min_polygon_sides(segmentation.polygon_area)?;
     let target_angle = PI / sides as f64;
-    let segments = segment_by_curvature(path, tolerances.curvature, settings.divisor)?;
+    let segments = segments(path, segmentation.curvature, settings.divisor)?;
     let mut lines = Vec::new();
     for (index, s) in segments.iter().enumerate() {
         approximate_segment(
             path,
             (index, s.start, s.end),
             target_angle,
-            tolerances.angle,
+            segmentation.angle,
             f64::from(settings.divisor),
             (settings.max_line_iterations, settings.max_knots),
             &mut lines,
@@ -125,6 +129,7 @@ where
         tolerances,
         settings,
     )?;
+    plan.report.segmentation = Some(segmentation);
     plan.report.segments = segments;
     plan.report.lines = lines;
     plan.report.sides = sides;
@@ -140,7 +145,8 @@ fn line_ends(lines: &[LineSegment]) -> Vec<f64> {
 /// The knot stage of [`approximate`] alone (the thesis's section 3.4 and the dense check), on
 /// line segments given by their end times `line_ends` (increasing, the last one the path's
 /// end; the first line starts at the path's start). For callers with their own division of
-/// the path. The report's segments and lines are empty and `sides` is 0.
+/// the path. The report's segments and lines are empty, `sides` is 0 and `segmentation`
+/// `None` ([`Settings::segmentation`] is not used).
 ///
 /// # Errors
 /// As [`approximate`], and line ends that are not increasing, not after the path's start or
@@ -245,6 +251,7 @@ where
     };
     Ok(Approximation {
         report: ApproximationReport {
+            segmentation: None,
             segments: Vec::new(),
             lines: Vec::new(),
             sides: 0,

@@ -15,6 +15,10 @@
 //!   joint-space midpoint test, all joined in [`approximate`], generic over any
 //!   [`Arm`](knotpath_kinematics::Arm) whose target is a [`TaskTarget`] (the 2R, the SIR-1,
 //!   the PUMA 560).
+//! - **Tolerances and settings**: what the task requires is [`Tolerances`] (position and
+//!   orientation); the algorithm's knobs are [`Settings`], whose segmentation values ε1, E
+//!   and ε2 are derived from the path's length unless given ([`Segmentation`]).
+//! - **The thesis's case**: the fixtures of section 4.3 in [`thesis`].
 //! - **Beyond the thesis**: the deviation between knots sampled densely and reported
 //!   ([`DeviationReport`]), and a mode ([`KnotCheck::Dense`], the default) that refines
 //!   until it meets the bounds; uniform sampling to compare with ([`uniform_knots`]).
@@ -23,14 +27,15 @@
 //! (and, along a path, the time), never a panic.
 //!
 //! ```
-//! use knotpath_cartesian::{
-//!     approximate, CartesianPath, Settings, ThesisCycloid, THESIS_CONFIGURATION,
-//!     THESIS_TOLERANCES, thesis_arm,
+//! use knotpath_cartesian::thesis::{
+//!     THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 //! };
+//! use knotpath_cartesian::{approximate, CartesianPath, ThesisCycloid};
 //!
-//! // The thesis's case: the PUMA 560 follows the cycloid of section 4.3.1.
+//! // The thesis's case: the PUMA 560 follows the cycloid of section 4.3.1, with the thesis
+//! // case's segmentation (ε1 = 50 m⁻¹, E = 0.01, ε2 = 0.01 rad).
 //! let path = ThesisCycloid::thesis();
-//! let plan = approximate(&thesis_arm(), THESIS_CONFIGURATION, &path, &THESIS_TOLERANCES, &Settings::default())?;
+//! let plan = approximate(&thesis_arm(), THESIS_CONFIGURATION, &path, &THESIS_TOLERANCES, &thesis_settings())?;
 //! let report = &plan.report;
 //! assert_eq!(report.sides, 26);
 //! assert!(report.dense.position <= THESIS_TOLERANCES.position);
@@ -55,7 +60,7 @@ mod polygon;
 mod rotation;
 mod segmentation;
 mod target;
-mod thesis;
+pub mod thesis;
 mod uniform;
 
 pub use approximation::{Approximation, ApproximationReport, approximate, knots_on_lines};
@@ -69,18 +74,17 @@ pub use error::{CartesianError, KnotExcess};
 pub use graph::{GraphCurve, GraphFunction, affine, zero};
 pub use knots::{DeviationReport, Knot, knot_joint, knot_times};
 pub use line::LinePath;
-pub use options::{KnotCheck, KnotSearch, MAX_DENSE_SAMPLES, MAX_KNOTS, Settings, Tolerances};
+pub use options::{
+    KnotCheck, KnotSearch, MAX_DENSE_SAMPLES, MAX_KNOTS, Segmentation, SegmentationTolerances,
+    Settings, Tolerances,
+};
 pub use parametric::ParametricPath;
 pub use path::{CartesianPath, PathState, STATIONARY_SPEED_RATIO, WithOrientation};
 pub use polygon::{LineSegment, MAX_POLYGON_SIDES, min_polygon_sides, polygon_area_error};
 pub use rotation::RotationalPath;
-pub use segmentation::{PathSegment, segment_by_curvature};
+pub use segmentation::{PATH_LENGTH_INTERVALS, PathSegment, path_length, segment_by_curvature};
 pub use target::{Deviation, ErrorVectors, PLANE_TOLERANCE, TaskTarget};
-pub use thesis::{
-    THESIS_CONFIGURATION, THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_PHI_RATE,
-    THESIS_START_ANGLES, THESIS_START_POSITION, THESIS_START_TIME, THESIS_TOLERANCES,
-    ThesisCycloid, thesis_arm,
-};
+pub use thesis::ThesisCycloid;
 pub use uniform::{
     dense_deviation, knot_at, trajectory_deviation, uniform_intervals_for, uniform_knots,
 };

@@ -2,7 +2,58 @@
 //! curvature, with the thesis's fix to step 3.
 
 use crate::error::{CartesianError, interval, positive};
+use crate::options::derived_curvature;
 use crate::path::CartesianPath;
+
+/// The equal time steps over which [`path_length`] sums its chords.
+pub const PATH_LENGTH_INTERVALS: usize = 256;
+
+/// The length of the path's curve, m: the sum of the chords between its positions at
+/// [`PATH_LENGTH_INTERVALS`] + 1 equally spaced instants of [t0, tf] (the curve's length to
+/// about (κh)²/24 relative, h the chord; a lower bound). The scale the derived segmentation
+/// values are taken from ([`Segmentation`](crate::Segmentation)): a path scaled by s has s
+/// times its length, to rounding.
+///
+/// ```
+/// use knotpath_cartesian::{path_length, LinePath};
+/// use knotpath_profiles::Polynomial;
+/// use nalgebra::Isometry3;
+///
+/// let law = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0)?;
+/// let line = LinePath::new(Isometry3::translation(0.0, 0.0, 0.0),
+///                          Isometry3::translation(0.3, 0.4, 0.0), law)?;
+/// assert!((path_length(&line)? - 0.5).abs() < 1e-15);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// A path with an empty interval; a position that is not finite, naming its time.
+pub fn path_length<P: CartesianPath + ?Sized>(path: &P) -> Result<f64, CartesianError> {
+    let (t0, tf) = (path.start_time(), path.end_time());
+    interval("path", t0, tf)?;
+    let step = (tf - t0) / PATH_LENGTH_INTERVALS as f64;
+    let at = |k: usize| -> Result<nalgebra::Point3<f64>, CartesianError> {
+        let t = if k == PATH_LENGTH_INTERVALS {
+            tf
+        } else {
+            t0 + k as f64 * step
+        };
+        let p = path.position(t);
+        if p.coords.iter().all(|c| c.is_finite()) {
+            Ok(p)
+        } else {
+            Err(CartesianError::NonFinitePath { time: t })
+        }
+    };
+    let mut previous = at(0)?;
+    let mut length = 0.0;
+    for k in 1..=PATH_LENGTH_INTERVALS {
+        let p = at(k)?;
+        length += (p - previous).norm();
+        previous = p;
+    }
+    Ok(length)
+}
 
 /// A piece of the path found by section 3.2: its curvature at the grid points the backward
 /// search visited differs from κ(Tsi) by less than ε1, except where the thesis's fix kept the
@@ -17,7 +68,9 @@ pub struct PathSegment {
     pub curvature: f64,
 }
 
-/// Divides `path` into segments (section 3.2, steps 1 to 5).
+/// Divides `path` into segments (section 3.2, steps 1 to 5), with the curvature tolerance ε1
+/// given, or, for `None`, derived from the path's length as the approximation derives it
+/// ([`Segmentation::curvature`](crate::Segmentation::curvature)).
 ///
 /// With δt = (Tg − Ts)/df and δt′ = δt/df: from T0, step 2 advances Tf = T0 + nδt until
 /// |κ(T0) − κ(Tf)| > ε1 (eq 18) or Tf reaches Tg (then the last segment ends at Tg, where
@@ -28,15 +81,17 @@ pub struct PathSegment {
 /// times are computed as T0 + k·δt′ from integers, so they do not drift.
 ///
 /// # Errors
-/// A non-positive or non-finite tolerance, a divisor below 2, an empty path interval; a
+/// A given tolerance that is not positive or not finite, a divisor below 2, an empty path interval; a
 /// curvature that cannot be evaluated where the algorithm needs it (a stationary point inside
 /// the path), naming its time.
 pub fn segment_by_curvature<P: CartesianPath + ?Sized>(
     path: &P,
-    curvature_tolerance: f64,
+    curvature_tolerance: Option<f64>,
     divisor: u32,
 ) -> Result<Vec<PathSegment>, CartesianError> {
-    positive("curvature tolerance", curvature_tolerance)?;
+    if let Some(tolerance) = curvature_tolerance {
+        positive("curvature tolerance", tolerance)?;
+    }
     if divisor < 2 {
         return Err(CartesianError::OutOfRange {
             name: "divisor df",
@@ -44,8 +99,22 @@ pub fn segment_by_curvature<P: CartesianPath + ?Sized>(
             value: f64::from(divisor),
         });
     }
+    interval("path", path.start_time(), path.end_time())?;
+    let curvature_tolerance = match curvature_tolerance {
+        Some(tolerance) => tolerance,
+        None => derived_curvature(path)?,
+    };
+    segments(path, curvature_tolerance, divisor)
+}
+
+/// [`segment_by_curvature`] on checked input (a tolerance that is positive, possibly
+/// infinite; a divisor of at least 2; a path interval that is not empty).
+pub(crate) fn segments<P: CartesianPath + ?Sized>(
+    path: &P,
+    curvature_tolerance: f64,
+    divisor: u32,
+) -> Result<Vec<PathSegment>, CartesianError> {
     let (ts, tg) = (path.start_time(), path.end_time());
-    interval("path", ts, tg)?;
     let df = u64::from(divisor);
     // Steps of δt′; δt = df steps; the path is df² steps long.
     let total = df * df;

@@ -2,6 +2,17 @@
 //! righty / elbow up / flip configuration of Table III, with every value the thesis leaves
 //! out chosen here, in one place. The reconstruction is documented in `docs/errata.md` and
 //! `docs/cartesian.md`.
+//!
+//! The fixtures are reached through this module (`knotpath_cartesian::thesis::…`); the path
+//! type [`ThesisCycloid`] is a path like any other and is also at the crate root.
+//!
+//! ```
+//! use knotpath_cartesian::thesis::{THESIS_SEGMENTATION, THESIS_TOLERANCES, thesis_settings};
+//! use knotpath_cartesian::Segmentation;
+//!
+//! assert_eq!(THESIS_TOLERANCES.position, 1e-5);
+//! assert_eq!(thesis_settings().segmentation, Segmentation::given(THESIS_SEGMENTATION));
+//! ```
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
@@ -9,7 +20,7 @@ use knotpath_kinematics::{Elbow, Puma560, Puma560Configuration, Shoulder, Wrist}
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 use crate::error::{CartesianError, interval, positive};
-use crate::options::Tolerances;
+use crate::options::{Segmentation, SegmentationTolerances, Settings, Tolerances};
 use crate::path::{CartesianPath, PathState, clamp_time};
 
 /// Ts: the thesis's path starts at t = 0.01 s, off the cycloid's cusp at t = 0.
@@ -39,17 +50,30 @@ pub const THESIS_PHI_RATE: f64 = -FRAC_PI_4;
 pub const THESIS_CONFIGURATION: Puma560Configuration =
     Puma560Configuration::new(Shoulder::Right, Elbow::Up, Wrist::Flip);
 
-/// The tolerances of the thesis case (the thesis states none). Chosen for a path 8 mm long
+/// The tolerances of the thesis case (the thesis states none): position 10 µm, orientation
+/// 1 mrad. Its segmentation is [`THESIS_SEGMENTATION`].
+pub const THESIS_TOLERANCES: Tolerances = Tolerances::new(1e-5, 1e-3);
+
+/// The segmentation of the thesis case (the thesis states none), chosen for a path 8 mm long
 /// (the arch's length, 8 × scale): curvature ε1 = 50 m⁻¹ (the arch's curvature runs from
 /// 250 m⁻¹ at its top to 7958 m⁻¹ at Ts), area tolerance E = 0.01 (N* = 26), angle band
-/// ε2 = 0.01 rad around θ* = π/26, position 10 µm, orientation 1 mrad.
-pub const THESIS_TOLERANCES: Tolerances = Tolerances {
+/// ε2 = 0.01 rad around θ* = π/26. The derived defaults ([`Segmentation`]) are close to
+/// these on this path (ε1 = 0.4 / 7.998 mm = 50.01 m⁻¹, ε2 = θ*/12 = 0.01007 rad), but the
+/// thesis's results are computed with these.
+pub const THESIS_SEGMENTATION: SegmentationTolerances = SegmentationTolerances {
     curvature: 50.0,
     polygon_area: 0.01,
     angle: 0.01,
-    position: 1e-5,
-    orientation: 1e-3,
 };
+
+/// The settings of the thesis case: [`Settings::default`] with [`THESIS_SEGMENTATION`].
+#[must_use]
+pub fn thesis_settings() -> Settings {
+    Settings {
+        segmentation: Segmentation::given(THESIS_SEGMENTATION),
+        ..Settings::default()
+    }
+}
 
 /// The thesis's arm: the standard PUMA 560 dimensions with every joint free over one turn,
 /// [−π, π], so that joint angles come out as the principal values the thesis's Figure 8

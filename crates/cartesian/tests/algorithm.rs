@@ -8,9 +8,9 @@
 use std::f64::consts::{PI, TAU};
 
 use knotpath_cartesian::{
-    CartesianError, CartesianPath, KnotCheck, LinePath, ParametricPath, PathState, Settings,
-    ThesisCycloid, Tolerances, approximate, min_polygon_sides, polygon_area_error,
-    segment_by_curvature,
+    CartesianError, CartesianPath, KnotCheck, LinePath, ParametricPath, PathState, Segmentation,
+    SegmentationTolerances, Settings, ThesisCycloid, Tolerances, approximate, min_polygon_sides,
+    polygon_area_error, segment_by_curvature,
 };
 use knotpath_kinematics::{Elbow, Planar2R};
 use knotpath_profiles::Polynomial;
@@ -102,7 +102,7 @@ fn segmentation_of_the_thesis_cycloid() {
         ),
     ];
     for (df, segments) in expected {
-        let found = segment_by_curvature(&path, 50.0, df).expect("off the cusps");
+        let found = segment_by_curvature(&path, Some(50.0), df).expect("off the cusps");
         assert_eq!(found.len(), segments.len(), "df = {df}: {found:?}");
         for (s, &(a, b)) in found.iter().zip(segments) {
             close(s.start, a, 1e-14);
@@ -121,21 +121,21 @@ fn segmentation_of_the_thesis_cycloid() {
 #[test]
 fn segmentation_of_constant_curvature_is_one_segment() {
     let path = circle(0.2, 1.0);
-    let segments = segment_by_curvature(&path, 1e-9, 4).expect("moving");
+    let segments = segment_by_curvature(&path, Some(1e-9), 4).expect("moving");
     assert_eq!(segments.len(), 1);
     close(segments[0].curvature, 5.0, 1e-14);
     // Bad tolerances and divisors are errors, not clamped.
     assert!(matches!(
-        segment_by_curvature(&path, 0.0, 2),
+        segment_by_curvature(&path, Some(0.0), 2),
         Err(CartesianError::NotPositive { value, .. }) if value == 0.0
     ));
     assert!(matches!(
-        segment_by_curvature(&path, 1.0, 1),
+        segment_by_curvature(&path, Some(1.0), 1),
         Err(CartesianError::OutOfRange { value, .. }) if value == 1.0
     ));
     // A stationary point inside the path is an error naming its time.
     let start_at_cusp = ThesisCycloid::with_scale(1e-3, 0.0, 1.0).expect("valid");
-    let err = segment_by_curvature(&start_at_cusp, 50.0, 2).expect_err("cusp at t = 0");
+    let err = segment_by_curvature(&start_at_cusp, Some(50.0), 2).expect_err("cusp at t = 0");
     assert!(matches!(err, CartesianError::Stationary { time, .. } if time == 0.0));
 }
 
@@ -158,13 +158,23 @@ fn circle(radius: f64, offset: f64) -> impl CartesianPath {
     .expect("valid")
 }
 
-fn loose(eps: f64, angle: f64) -> Tolerances {
-    Tolerances {
-        curvature: 1.0,
-        polygon_area: eps,
-        angle,
-        position: 1.0,
-        orientation: 1.0,
+/// Loose position and orientation tolerances: the line search alone is under test.
+const LOOSE: Tolerances = Tolerances::new(1.0, 1.0);
+
+/// [`Settings::default`] with ε1 = 1 m⁻¹, area tolerance `eps` and angle band `angle`.
+fn segmented(eps: f64, angle: f64) -> Settings {
+    segmented_by(1.0, eps, angle)
+}
+
+/// [`Settings::default`] with the segmentation (ε1, E, ε2) given.
+fn segmented_by(curvature: f64, polygon_area: f64, angle: f64) -> Settings {
+    Settings {
+        segmentation: Segmentation::given(SegmentationTolerances {
+            curvature,
+            polygon_area,
+            angle,
+        }),
+        ..Settings::default()
     }
 }
 
@@ -175,14 +185,8 @@ fn line_search_on_a_circle_gives_the_regular_polygon() {
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
     let path = circle(0.1, 0.0);
     for (eps, band) in [(0.01, 0.01), (0.001, 0.002), (0.05, 0.02)] {
-        let plan = approximate(
-            &arm,
-            Elbow::Down,
-            &path,
-            &loose(eps, band),
-            &Settings::default(),
-        )
-        .expect("reachable");
+        let plan = approximate(&arm, Elbow::Down, &path, &LOOSE, &segmented(eps, band))
+            .expect("reachable");
         let r = &plan.report;
         let target = PI / min_polygon_sides(eps).expect("valid") as f64;
         close(r.target_angle, target, 1e-15);
@@ -210,10 +214,9 @@ fn line_search_terminates_and_reports_its_cap() {
     let path = circle(0.1, 0.0);
     let settings = Settings {
         max_line_iterations: 12,
-        ..Settings::default()
+        ..segmented(0.01, 1e-12)
     };
-    let plan =
-        approximate(&arm, Elbow::Down, &path, &loose(0.01, 1e-12), &settings).expect("terminates");
+    let plan = approximate(&arm, Elbow::Down, &path, &LOOSE, &settings).expect("terminates");
     let r = &plan.report;
     assert!(r.capped_lines() > 0);
     let target = r.target_angle;
@@ -241,10 +244,9 @@ fn a_straight_line_is_one_line_segment() {
     .expect("valid");
     let settings = Settings {
         check: KnotCheck::Midpoint,
-        ..Settings::default()
+        ..segmented(0.01, 0.01)
     };
-    let plan =
-        approximate(&arm, Elbow::Down, &path, &loose(0.01, 0.01), &settings).expect("reachable");
+    let plan = approximate(&arm, Elbow::Down, &path, &LOOSE, &settings).expect("reachable");
     assert_eq!(plan.report.segments.len(), 1);
     assert_eq!(plan.report.lines.len(), 1);
     assert_eq!(plan.report.lines[0].angle, 0.0);
@@ -254,41 +256,23 @@ fn a_straight_line_is_one_line_segment() {
 fn bad_tolerances_and_settings_are_errors() {
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
     let path = circle(0.1, 0.0);
-    let good = loose(0.01, 0.01);
+    let good = segmented(0.01, 0.01);
     let cases = [
-        Tolerances {
-            position: 0.0,
-            ..good
-        },
-        Tolerances {
-            orientation: -1.0,
-            ..good
-        },
-        Tolerances {
-            curvature: f64::NAN,
-            ..good
-        },
-        Tolerances {
-            polygon_area: 1.5,
-            ..good
-        },
-        Tolerances {
-            angle: f64::INFINITY,
-            ..good
-        },
+        (Tolerances::new(0.0, 1.0), good),
+        (Tolerances::new(1.0, -1.0), good),
+        (LOOSE, segmented_by(f64::NAN, 0.01, 0.01)),
+        (LOOSE, segmented_by(1.0, 1.5, 0.01)),
+        (LOOSE, segmented_by(1.0, 0.01, f64::INFINITY)),
     ];
-    for t in cases {
+    for (t, s) in cases {
         assert!(
-            approximate(&arm, Elbow::Down, &path, &t, &Settings::default()).is_err(),
-            "{t:?}"
+            approximate(&arm, Elbow::Down, &path, &t, &s).is_err(),
+            "{t:?} {s:?}"
         );
     }
-    let s = Settings {
-        divisor: 1,
-        ..Settings::default()
-    };
+    let s = Settings { divisor: 1, ..good };
     assert!(matches!(
-        approximate(&arm, Elbow::Down, &path, &good, &s),
+        approximate(&arm, Elbow::Down, &path, &LOOSE, &s),
         Err(CartesianError::OutOfRange {
             name: "divisor df",
             ..
@@ -313,13 +297,15 @@ fn line_search_works_from_a_quintic_rest() {
     let u = path.tangent(0.0).expect("moves off");
     let along = Vector3::new(1.0, 1.2, 0.0).normalize(); // r′ = (1, −8(x − 0.2)) at x = 0.05
     assert!((u.into_inner() - along).norm() < 1e-5, "{u:?}");
-    let tolerances = Tolerances {
-        curvature: 100.0,
-        position: 1e-4,
-        ..loose(0.01, 0.01)
-    };
-    let plan =
-        approximate(&arm, Elbow::Up, &path, &tolerances, &Settings::default()).expect("reachable");
+    let tolerances = Tolerances::new(1e-4, 1.0);
+    let plan = approximate(
+        &arm,
+        Elbow::Up,
+        &path,
+        &tolerances,
+        &segmented_by(100.0, 0.01, 0.01),
+    )
+    .expect("reachable");
     let r = &plan.report;
     assert!(r.lines.len() > 3, "{:?}", r.lines);
     let (_, inner) = r.lines.split_last().expect("lines");
@@ -350,15 +336,15 @@ fn a_chord_below_rounding_at_a_rest_is_too_short_not_a_return() {
         )
         .expect("valid path");
         let arm = Planar2R::new(0.25, 0.25).expect("valid");
-        let tolerances = Tolerances {
-            curvature: 1.0,
-            polygon_area: 0.01,
-            angle: 0.01,
-            position: 5e-4,
-            orientation: 1.0,
-        };
-        let plan = approximate(&arm, Elbow::Down, &path, &tolerances, &Settings::default())
-            .expect("reachable");
+        let tolerances = Tolerances::new(5e-4, 1.0);
+        let plan = approximate(
+            &arm,
+            Elbow::Down,
+            &path,
+            &tolerances,
+            &segmented(0.01, 0.01),
+        )
+        .expect("reachable");
         // A straight line: one line segment, knots from the arm's nonlinearity only.
         assert_eq!(plan.report.lines.len(), 1, "T = {duration}");
         assert!(plan.report.dense.position <= tolerances.position);

@@ -8,10 +8,13 @@ mod common;
 
 use std::f64::consts::PI;
 
+use knotpath_cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath_cartesian::{
     Approximation, CartesianError, CartesianPath, CornerPath, GraphCurve, KnotCheck, KnotSearch,
-    LinePath, ParametricPath, PathState, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES,
-    ThesisCycloid, Tolerances, affine, approximate, dense_deviation, knots_on_lines, thesis_arm,
+    LinePath, ParametricPath, PathState, Segmentation, SegmentationTolerances, Settings,
+    ThesisCycloid, Tolerances, affine, approximate, dense_deviation, knots_on_lines,
     uniform_intervals_for,
 };
 use knotpath_kinematics::{
@@ -21,9 +24,35 @@ use knotpath_profiles::Polynomial;
 use knotpath_testkit::{close, fmt};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
-fn thesis_settings(check: KnotCheck) -> Settings {
+/// The thesis case's settings with another knot check.
+fn thesis_check(check: KnotCheck) -> Settings {
     Settings {
         check,
+        ..thesis_settings()
+    }
+}
+
+/// [`Settings::default`] with another knot check (for [`knots_on_lines`], which does not
+/// segment).
+fn with_check(check: KnotCheck) -> Settings {
+    Settings {
+        check,
+        ..Settings::default()
+    }
+}
+
+/// The segmentation of the cases on the 2R, the SIR-1 and the DH PUMA here (Example 363's):
+/// ε1 = 1 m⁻¹, E = 0.01, ε2 = 0.01 rad.
+const SLIDES_SEGMENTATION: SegmentationTolerances = SegmentationTolerances {
+    curvature: 1.0,
+    polygon_area: 0.01,
+    angle: 0.01,
+};
+
+/// [`Settings::default`] with [`SLIDES_SEGMENTATION`].
+fn slides_settings() -> Settings {
+    Settings {
+        segmentation: Segmentation::given(SLIDES_SEGMENTATION),
         ..Settings::default()
     }
 }
@@ -132,7 +161,7 @@ fn thesis_cycloid_knot_table() {
         THESIS_CONFIGURATION,
         &path,
         &t,
-        &thesis_settings(KnotCheck::Midpoint),
+        &thesis_check(KnotCheck::Midpoint),
     )
     .expect("the thesis case is reachable");
     assert_knots_on_path(&arm, &path, &plan, full_pose);
@@ -169,7 +198,7 @@ fn thesis_cycloid_dense_check_meets_the_bounds() {
     for search in [KnotSearch::Bisection, KnotSearch::Scaled] {
         let settings = Settings {
             search,
-            ..Settings::default()
+            ..thesis_settings()
         };
         let plan =
             approximate(&arm, THESIS_CONFIGURATION, &path, &t, &settings).expect("reachable");
@@ -195,7 +224,7 @@ fn thesis_cycloid_knots_against_uniform_sampling() {
     // method uses fewer knots, not half.
     let arm = thesis_arm();
     let path = ThesisCycloid::thesis();
-    let settings = Settings::default();
+    let settings = thesis_settings();
     let plan = approximate(
         &arm,
         THESIS_CONFIGURATION,
@@ -231,13 +260,7 @@ fn example_363() -> impl CartesianPath {
     GraphCurve::planar(x, affine(-0.25988, 0.3705), UnitQuaternion::identity()).expect("valid")
 }
 
-const EXAMPLE_363_TOLERANCES: Tolerances = Tolerances {
-    curvature: 1.0,
-    polygon_area: 0.01,
-    angle: 0.01,
-    position: 5e-4,
-    orientation: 1.0,
-};
+const EXAMPLE_363_TOLERANCES: Tolerances = Tolerances::new(5e-4, 1.0);
 
 #[test]
 fn example_363_first_midpoint_deviation() {
@@ -255,7 +278,7 @@ fn example_363_first_midpoint_deviation() {
         &path,
         &[10.0],
         &loose,
-        &thesis_settings(KnotCheck::Midpoint),
+        &with_check(KnotCheck::Midpoint),
     )
     .expect("reachable");
     assert_eq!(plan.knots.len(), 2);
@@ -316,7 +339,7 @@ fn midpoint_test_alone_underestimates_and_dense_check_reports_it() {
         &path,
         &[1.0],
         &tolerances,
-        &thesis_settings(KnotCheck::Midpoint),
+        &with_check(KnotCheck::Midpoint),
     )
     .expect("reachable");
     // The midpoint test passes at once: the path meets the joint line at t = ½.
@@ -346,7 +369,7 @@ fn midpoint_test_alone_underestimates_and_dense_check_reports_it() {
         &path,
         &[1.0],
         &tolerances,
-        &thesis_settings(KnotCheck::Dense),
+        &with_check(KnotCheck::Dense),
     )
     .expect("reachable");
     assert!(dense.knots.len() > 2);
@@ -365,22 +388,10 @@ fn sir1_and_dh_puma_follow_lines_within_the_bounds() {
         law,
     )
     .expect("valid");
-    let tolerances = Tolerances {
-        curvature: 1.0,
-        polygon_area: 0.01,
-        angle: 0.01,
-        position: 1e-3,
-        orientation: 1e-3,
-    };
+    let tolerances = Tolerances::new(1e-3, 1e-3);
     let configuration = Sir1Configuration::new(Facing::Front, Elbow::Up);
-    let plan = approximate(
-        &sir1,
-        configuration,
-        &line,
-        &tolerances,
-        &Settings::default(),
-    )
-    .expect("reachable");
+    let plan = approximate(&sir1, configuration, &line, &tolerances, &slides_settings())
+        .expect("reachable");
     assert_knots_on_path(&sir1, &line, &plan, |p| (p.coords, None));
     assert!(plan.report.dense.position <= 1e-3);
     assert!(plan.knots.len() > 2);
@@ -394,14 +405,8 @@ fn sir1_and_dh_puma_follow_lines_within_the_bounds() {
     );
     let line = LinePath::new(start, end, law).expect("valid");
     let configuration: Puma560Configuration = puma.configuration(&q0);
-    let plan = approximate(
-        &puma,
-        configuration,
-        &line,
-        &tolerances,
-        &Settings::default(),
-    )
-    .expect("reachable");
+    let plan = approximate(&puma, configuration, &line, &tolerances, &slides_settings())
+        .expect("reachable");
     assert_knots_on_path(&puma, &line, &plan, full_pose);
     assert!(plan.report.dense.position <= 1e-3 && plan.report.dense.orientation <= 1e-3);
     for (a, b) in plan.knots[0].joints.iter().zip(&q0) {
@@ -421,14 +426,8 @@ fn corner_path_needs_far_fewer_knots_than_uniform_sampling() {
     ];
     let path = CornerPath::new(&points, &[0.0, 1.0, 2.0], 0.02, UnitQuaternion::identity())
         .expect("valid");
-    let tolerances = Tolerances {
-        curvature: 1.0,
-        polygon_area: 0.01,
-        angle: 0.01,
-        position: 1e-4,
-        orientation: 1.0,
-    };
-    let settings = Settings::default();
+    let tolerances = Tolerances::new(1e-4, 1.0);
+    let settings = slides_settings();
     let plan = approximate(&arm, Elbow::Down, &path, &tolerances, &settings).expect("reachable");
     assert!(plan.report.dense.position <= tolerances.position);
     let intervals = plan.knots.len() - 1;
@@ -468,7 +467,7 @@ fn errors_along_a_path_name_their_time() {
         Elbow::Down,
         &out,
         &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
+        &slides_settings(),
     )
     .expect_err("unreachable");
     assert!(
@@ -488,7 +487,7 @@ fn errors_along_a_path_name_their_time() {
         Elbow::Down,
         &high,
         &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
+        &slides_settings(),
     )
     .expect_err("off the plane");
     assert!(matches!(err, CartesianError::OffPlane { time, z } if time == 0.0 && z == 0.1));
@@ -512,7 +511,7 @@ fn errors_along_a_path_name_their_time() {
         Elbow::Down,
         &around,
         &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
+        &slides_settings(),
     )
     .expect_err("joint 1 wraps");
     assert!(
@@ -526,7 +525,7 @@ fn errors_along_a_path_name_their_time() {
         &example_363(),
         &[5.0],
         &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
+        &slides_settings(),
     )
     .expect_err("short");
     assert!(matches!(err, CartesianError::OutOfRange { value, .. } if value == 5.0));
@@ -536,7 +535,7 @@ fn errors_along_a_path_name_their_time() {
         &example_363(),
         &[],
         &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
+        &slides_settings(),
     )
     .expect_err("empty");
     assert!(matches!(err, CartesianError::OutOfRange { .. }));
@@ -551,7 +550,7 @@ fn dense_deviation_needs_a_sample() {
         THESIS_CONFIGURATION,
         &path,
         &THESIS_TOLERANCES,
-        &Settings::default(),
+        &thesis_settings(),
     )
     .expect("reachable");
     assert!(matches!(
@@ -579,7 +578,7 @@ fn huge_requests_are_errors_not_panics() {
         THESIS_CONFIGURATION,
         &path,
         &THESIS_TOLERANCES,
-        &Settings::default(),
+        &thesis_settings(),
     )
     .expect("reachable");
     assert!(matches!(
@@ -588,7 +587,7 @@ fn huge_requests_are_errors_not_panics() {
     ));
     let settings = Settings {
         dense_samples: usize::MAX,
-        ..Settings::default()
+        ..thesis_settings()
     };
     assert!(matches!(
         approximate(
@@ -634,7 +633,7 @@ fn a_path_not_finite_between_knots_is_never_reported_within_bounds() {
             &path,
             &[1.0],
             &EXAMPLE_363_TOLERANCES,
-            &thesis_settings(check),
+            &with_check(check),
         ) {
             Ok(plan) => assert!(
                 plan.report.dense.position.is_nan() || !plan.report.unmet.is_empty(),
@@ -653,7 +652,7 @@ fn knot_cap_is_an_error() {
     let capped = |max_knots| {
         let settings = Settings {
             max_knots,
-            ..Settings::default()
+            ..thesis_settings()
         };
         approximate(
             &arm,

@@ -7,14 +7,26 @@ mod common;
 use std::f64::consts::{PI, TAU};
 
 use knotpath_cartesian::{
-    CartesianError, KnotCheck, KnotSearch, LinePath, ParametricPath, Settings, Tolerances,
-    approximate,
+    CartesianError, KnotCheck, KnotSearch, LinePath, ParametricPath, Segmentation,
+    SegmentationTolerances, Settings, Tolerances, approximate,
 };
 use knotpath_kinematics::Planar2R;
 use knotpath_kinematics::{Elbow, Puma560, Puma560Dimensions};
 use knotpath_profiles::Polynomial;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
+
+/// [`Settings::default`] with the segmentation ε1 = `curvature`, E = 0.01, ε2 = 0.01 rad.
+fn segmented(curvature: f64) -> Settings {
+    Settings {
+        segmentation: Segmentation::given(SegmentationTolerances {
+            curvature,
+            polygon_area: 0.01,
+            angle: 0.01,
+        }),
+        ..Settings::default()
+    }
+}
 
 const L1: f64 = 0.3;
 const L2: f64 = 0.2;
@@ -100,16 +112,10 @@ proptest! {
     ) {
         let arm = Planar2R::new(L1, L2).expect("valid");
         let path = path_of(m);
-        let tolerances = Tolerances {
-            curvature: 5.0,
-            polygon_area: 0.01,
-            angle: 0.01,
-            position: tolerance,
-            orientation: 1.0,
-        };
+        let tolerances = Tolerances::new(tolerance, 1.0);
         let settings = Settings {
             search: if scaled { KnotSearch::Scaled } else { KnotSearch::Bisection },
-            ..Settings::default()
+            ..segmented(5.0)
         };
         let plan = match approximate(&arm, Elbow::Down, &path, &tolerances, &settings) {
             Ok(plan) => plan,
@@ -151,14 +157,8 @@ proptest! {
     fn midpoint_check_meets_the_bound_at_midpoints(m in motion(), tolerance in 1e-4..1e-2_f64) {
         let arm = Planar2R::new(L1, L2).expect("valid");
         let path = path_of(m);
-        let tolerances = Tolerances {
-            curvature: 5.0,
-            polygon_area: 0.01,
-            angle: 0.01,
-            position: tolerance,
-            orientation: 1.0,
-        };
-        let settings = Settings { check: KnotCheck::Midpoint, ..Settings::default() };
+        let tolerances = Tolerances::new(tolerance, 1.0);
+        let settings = Settings { check: KnotCheck::Midpoint, ..segmented(5.0) };
         if let Ok(plan) = approximate(&arm, Elbow::Down, &path, &tolerances, &settings) {
             prop_assert!(plan.report.unmet.is_empty());
             prop_assert!(plan.report.midpoint.position <= tolerance);
@@ -185,14 +185,8 @@ proptest! {
         );
         let law = Polynomial::quintic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0).expect("valid");
         let line = LinePath::new(start, end, law).expect("valid");
-        let tolerances = Tolerances {
-            curvature: 1.0,
-            polygon_area: 0.01,
-            angle: 0.01,
-            position: 1e-4,
-            orientation: 1e-3,
-        };
-        match approximate(&arm, arm.configuration(&q0), &line, &tolerances, &Settings::default()) {
+        let tolerances = Tolerances::new(1e-4, 1e-3);
+        match approximate(&arm, arm.configuration(&q0), &line, &tolerances, &segmented(1.0)) {
             Ok(plan) => {
                 if plan.report.unmet.is_empty() {
                     prop_assert!(plan.report.dense.position <= 1e-4);

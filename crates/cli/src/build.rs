@@ -6,9 +6,13 @@ use std::fmt;
 use knotpath::avoidance::{
     self, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES, Mode, ModeChoice, Obstacle,
 };
+use knotpath::cartesian::thesis::{
+    THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_SEGMENTATION, THESIS_START_TIME,
+    THESIS_TOLERANCES,
+};
 use knotpath::cartesian::{
-    CartesianPath, CornerPath, LinePath, Settings, THESIS_CYCLOID_SCALE, THESIS_END_TIME,
-    THESIS_START_TIME, THESIS_TOLERANCES, ThesisCycloid, Tolerances,
+    CartesianPath, CornerPath, LinePath, Segmentation, SegmentationTolerances, Settings,
+    ThesisCycloid, Tolerances,
 };
 use knotpath::kinematics::{
     Arm, Elbow, Facing, JointLimits, PUMA560_ACCELERATION_LIMITS, PUMA560_VELOCITY_LIMITS,
@@ -20,9 +24,8 @@ use knotpath::pipeline::{
 };
 use knotpath::profiles::Profile;
 use knotpath::splines::ViaPointTrajectory;
-use knotpath::tracking::{
-    StepperMotor, TrackingError, TrackingSettings, check_settings, thesis_motors,
-};
+use knotpath::tracking::table_iv::thesis_motors;
+use knotpath::tracking::{StepperMotor, TrackingError, TrackingSettings, check_settings};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
 
 use crate::job::{
@@ -1053,33 +1056,39 @@ fn resolvable(field: &str, unit: &str, value: f64) -> Result<f64, FieldError> {
 }
 
 fn tolerances(spec: &ToleranceSpec) -> Result<(Tolerances, Settings), FieldError> {
-    let tolerances = Tolerances {
-        position: resolvable("tolerances.position", "m", spec.position)?,
-        orientation: resolvable(
+    let tolerances = Tolerances::new(
+        resolvable("tolerances.position", "m", spec.position)?,
+        resolvable(
             "tolerances.orientation",
             "rad",
             spec.orientation.unwrap_or(DEFAULT_ORIENTATION_TOLERANCE),
         )?,
+    );
+    let segmentation = SegmentationTolerances {
         curvature: positive(
             "tolerances.curvature",
-            spec.curvature.unwrap_or(THESIS_TOLERANCES.curvature),
+            spec.curvature.unwrap_or(THESIS_SEGMENTATION.curvature),
         )?,
         polygon_area: positive(
             "tolerances.polygon_area",
-            spec.polygon_area.unwrap_or(THESIS_TOLERANCES.polygon_area),
+            spec.polygon_area
+                .unwrap_or(THESIS_SEGMENTATION.polygon_area),
         )?,
         angle: positive(
             "tolerances.angle",
-            spec.angle.unwrap_or(THESIS_TOLERANCES.angle),
+            spec.angle.unwrap_or(THESIS_SEGMENTATION.angle),
         )?,
     };
-    if tolerances.polygon_area >= 1.0 {
+    if segmentation.polygon_area >= 1.0 {
         return Err(FieldError::new(
             "tolerances.polygon_area",
-            format!("must be below 1, got {}", tolerances.polygon_area),
+            format!("must be below 1, got {}", segmentation.polygon_area),
         ));
     }
-    let mut settings = Settings::default();
+    let mut settings = Settings {
+        segmentation: Segmentation::given(segmentation),
+        ..Settings::default()
+    };
     if let Some(max) = spec.max_knots {
         if !(2..=MAX_JOB_KNOTS).contains(&max) {
             return Err(FieldError::new(

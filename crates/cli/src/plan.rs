@@ -177,8 +177,12 @@ pub fn check_reach(request: &Request) -> Result<(), FieldError> {
         Motion::Cartesian(c) => {
             // The segmentation needs the curvature on its grid (a stationary point there, such
             // as the cycloid's cusp at t = 0, leaves it undefined).
-            segment_by_curvature(&*c.path, c.tolerances.curvature, c.settings.divisor)
-                .map_err(|e| FieldError::new("path", e))?;
+            segment_by_curvature(
+                &*c.path,
+                c.settings.segmentation.curvature,
+                c.settings.divisor,
+            )
+            .map_err(|e| FieldError::new("path", e))?;
             crate::build::each_arm!(&request.arm, (a, configuration) => {
                 let configuration = *configuration;
                 reach(a, configuration, &*c.path, &knot_instants(a, configuration, c))?;

@@ -5,7 +5,10 @@
 mod common;
 
 use common::{csv, knotpath, repo_path};
-use knotpath::cartesian::{THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm};
+use knotpath::cartesian::ThesisCycloid;
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath::kinematics::{Elbow, Planar2R, Sir1};
 use knotpath::pipeline::{Pipeline, SplineChoice};
 use knotpath::profiles::Profile;
@@ -199,6 +202,7 @@ fn example_363_follows_its_line_and_matches_the_library() {
         &path,
         knotpath::slides::EXAMPLE_363_TOLERANCES,
     )
+    .settings(knotpath::slides::example_363_settings())
     .spline(SplineChoice::Reference)
     .plan()
     .unwrap();
@@ -223,8 +227,9 @@ fn thesis_cycloid_is_the_librarys_thesis_case() {
     let (_, rows) = csv(&read(&dir, "trajectory.csv"));
     assert_eq!(rows.len(), 991); // 0.01 s to 1 s at 1 kHz
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
-    let motors = knotpath::tracking::thesis_motors();
+    let motors = knotpath::tracking::table_iv::thesis_motors();
     let plan = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
         .spline(SplineChoice::Procedure1)
         .motors(&motors, knotpath::tracking::TrackingSettings::default())
         .plan()

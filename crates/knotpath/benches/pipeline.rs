@@ -5,11 +5,15 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use knotpath::cartesian::{THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm};
+use knotpath::cartesian::ThesisCycloid;
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath::kinematics::Elbow;
 use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, SplineChoice};
 use knotpath::slides;
-use knotpath::tracking::{TrackingSettings, thesis_motors};
+use knotpath::tracking::TrackingSettings;
+use knotpath::tracking::table_iv::thesis_motors;
 
 fn benches(c: &mut Criterion) {
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
@@ -20,6 +24,7 @@ fn benches(c: &mut Criterion) {
             SplineChoice::Reference,
         ] {
             let request = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+                .settings(thesis_settings())
                 .spline(choice)
                 .end_states(EndStates::Path)
                 .checks(checks);
@@ -31,6 +36,7 @@ fn benches(c: &mut Criterion) {
         }
     }
     let tracked = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
         .spline(SplineChoice::Procedure1)
         .end_states(EndStates::Rest)
         .checks(OutputChecks::Report)
@@ -44,6 +50,7 @@ fn benches(c: &mut Criterion) {
             (SplineChoice::Procedure1, OutputChecks::Report),
         ] {
             let request = Pipeline::new(&arm, Elbow::Down, &path, slides::EXAMPLE_363_TOLERANCES)
+                .settings(slides::example_363_settings())
                 .spline(choice)
                 .checks(checks);
             c.bench_function(&format!("example 363, {choice:?}, {checks:?}"), |b| {
@@ -52,6 +59,7 @@ fn benches(c: &mut Criterion) {
         }
     }
     if let Ok(plan) = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
         .spline(SplineChoice::Procedure1)
         .checks(OutputChecks::Report)
         .plan()

@@ -3,7 +3,7 @@
 //!
 //! `cargo run -p knotpath --example knots`
 
-use knotpath::cartesian::{Settings, approximate};
+use knotpath::cartesian::approximate;
 use knotpath::kinematics::Elbow;
 use knotpath::slides::{self, EXAMPLE_363_TOLERANCES};
 
@@ -14,7 +14,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Elbow::Down,
         &path,
         &EXAMPLE_363_TOLERANCES,
-        &Settings::default(),
+        &slides::example_363_settings(),
     )?;
     println!(
         "Example 363: {} knots within {} m",

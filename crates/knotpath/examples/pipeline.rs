@@ -9,9 +9,13 @@
 //!
 //! `cargo run --release -p knotpath --example pipeline`
 
-use knotpath::cartesian::{THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm};
+use knotpath::cartesian::ThesisCycloid;
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, SplineChoice};
-use knotpath::tracking::{TrackingSettings, thesis_motors};
+use knotpath::tracking::TrackingSettings;
+use knotpath::tracking::table_iv::thesis_motors;
 
 fn main() {
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
@@ -49,6 +53,7 @@ fn main() {
         ),
     ] {
         let plan = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+            .settings(thesis_settings())
             .spline(spline)
             .end_states(ends.clone())
             .checks(checks)

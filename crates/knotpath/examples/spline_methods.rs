@@ -7,9 +7,11 @@
 
 use std::time::Instant;
 
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath::cartesian::{
-    CartesianPath, CornerPath, LinePath, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid,
-    Tolerances, thesis_arm,
+    CartesianPath, CornerPath, LinePath, Settings, ThesisCycloid, Tolerances,
 };
 use knotpath::kinematics::{Arm, Puma560Configuration, Puma560Dh};
 use knotpath::pipeline::{Pipeline, PipelineError, SplineChoice};
@@ -17,14 +19,10 @@ use knotpath::profiles::{Polynomial, Trapezoidal};
 use knotpath::slides;
 use nalgebra::{Isometry3, Point3};
 
-/// The tolerances of a job that states only its position (and orientation) tolerance: the
-/// thesis's algorithm knobs.
+/// The tolerances of a job that states only its position (and orientation) tolerance (its
+/// segmentation is the thesis's, `thesis_settings()`, as the job file's defaults).
 fn tolerances(position: f64, orientation: f64) -> Tolerances {
-    Tolerances {
-        position,
-        orientation,
-        ..THESIS_TOLERANCES
-    }
+    Tolerances::new(position, orientation)
 }
 
 /// One job's row for one method.
@@ -33,7 +31,7 @@ fn row<A, P>(
     arm: &A,
     configuration: A::Configuration,
     path: &P,
-    tolerances: Tolerances,
+    (tolerances, settings): (Tolerances, Settings),
     method: SplineChoice,
 ) where
     A: Arm,
@@ -42,6 +40,7 @@ fn row<A, P>(
 {
     let started = Instant::now();
     let planned = Pipeline::new(arm, configuration, path, tolerances)
+        .settings(settings)
         .spline(method)
         .plan();
     let elapsed = started.elapsed().as_secs_f64() * 1e3;
@@ -91,7 +90,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &thesis,
             THESIS_CONFIGURATION,
             &cycloid,
-            THESIS_TOLERANCES,
+            (THESIS_TOLERANCES, thesis_settings()),
             m,
         );
     }
@@ -105,7 +104,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &planar,
             elbow,
             &line363,
-            slides::EXAMPLE_363_TOLERANCES,
+            (
+                slides::EXAMPLE_363_TOLERANCES,
+                slides::example_363_settings(),
+            ),
             m,
         );
     }
@@ -124,7 +126,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &puma,
             configuration,
             &line,
-            tolerances(1e-5, 1e-3),
+            (tolerances(1e-5, 1e-3), thesis_settings()),
             m,
         );
     }
@@ -136,7 +138,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &puma,
             configuration,
             &line,
-            tolerances(2e-6, 1e-3),
+            (tolerances(2e-6, 1e-3), thesis_settings()),
             m,
         );
     }
@@ -162,7 +164,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &puma,
             corner_configuration,
             &corners,
-            tolerances(1e-5, 1e-3),
+            (tolerances(1e-5, 1e-3), thesis_settings()),
             m,
         );
     }

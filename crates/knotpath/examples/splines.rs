@@ -4,9 +4,10 @@
 //!
 //! `cargo run --release -p knotpath --example splines`
 
-use knotpath::cartesian::{
-    Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate, thesis_arm,
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 };
+use knotpath::cartesian::{ThesisCycloid, approximate};
 use knotpath::pipeline::SplineChoice;
 use knotpath::splines::EndState;
 
@@ -16,7 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         THESIS_CONFIGURATION,
         &ThesisCycloid::thesis(),
         &THESIS_TOLERANCES,
-        &Settings::default(),
+        &thesis_settings(),
     )?;
     let (times, q1) = (knots.times(), knots.joint(0));
     println!(

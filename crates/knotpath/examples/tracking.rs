@@ -7,11 +7,14 @@
 use knotpath::kinematics::Elbow;
 use knotpath::pipeline::Pipeline;
 use knotpath::slides::{self, EXAMPLE_363_TOLERANCES};
-use knotpath::tracking::{StepperMotor, TrackingSettings, thesis_motors, track};
+use knotpath::tracking::table_iv::thesis_motors;
+use knotpath::tracking::{StepperMotor, TrackingSettings, track};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (arm, path) = slides::example_363()?;
-    let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES).plan()?;
+    let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
+        .plan()?;
     let geared: Vec<StepperMotor> = thesis_motors()[..2].to_vec();
     let direct = geared
         .iter()

@@ -21,20 +21,26 @@
 //!
 #![cfg_attr(feature = "pipeline", doc = "```")]
 #![cfg_attr(not(feature = "pipeline"), doc = "```ignore")]
-//! use knotpath::cartesian::{THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm};
+//! use knotpath::cartesian::ThesisCycloid;
+//! use knotpath::cartesian::thesis::{
+//!     THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+//! };
 //! use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, SplineChoice};
 //!
-//! // The thesis's case: the PUMA 560 along the cycloid. By default the splines (the least-jerk
-//! // reference, started and ended in the path's own joint motion) must hold the tolerances
-//! // and the arm's limits along the whole path.
+//! // The thesis's case: the PUMA 560 along the cycloid, with the thesis case's segmentation.
+//! // By default the splines (the least-jerk reference, started and ended in the path's own
+//! // joint motion) must hold the tolerances and the arm's limits along the whole path.
 //! let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
-//! let plan = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES).plan()?;
+//! let plan = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+//!     .settings(thesis_settings())
+//!     .plan()?;
 //! assert!(plan.report.spline_bound.position <= THESIS_TOLERANCES.position);
 //! println!("{}", plan.report);
 //!
 //! // The thesis's own choice, Procedure 1 at rest at both ends, only reported: its splines
 //! // turn the tool 7 times the orientation tolerance away from the path near the ends.
 //! let thesis = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+//!     .settings(thesis_settings())
 //!     .spline(SplineChoice::Procedure1)
 //!     .end_states(EndStates::Rest)
 //!     .checks(OutputChecks::Report)

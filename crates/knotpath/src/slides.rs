@@ -18,7 +18,8 @@
 use std::f64::consts::PI;
 
 use knotpath_cartesian::{
-    CartesianError, CartesianPath, CornerPath, GraphCurve, RotationalPath, Tolerances, affine,
+    CartesianError, CartesianPath, CornerPath, GraphCurve, RotationalPath, Segmentation,
+    SegmentationTolerances, Settings, Tolerances, affine,
 };
 use knotpath_kinematics::{KinematicsError, Planar2R};
 use knotpath_profiles::{Harmonic, Polynomial, ProfileError};
@@ -39,17 +40,30 @@ pub const EXAMPLE_366_LENGTHS: (f64, f64) = (1.0, 1.0);
 pub const EXAMPLE_362_HALF_WIDTH: f64 = 0.1;
 /// Example 364 states only the rotation: the frame turns about the fixed origin.
 pub const EXAMPLE_364_POSITION: [f64; 3] = [0.0, 0.0, 0.0];
-/// The tolerances Example 363 is approximated with (the slides state none): the
-/// segmentation's curvature bound 1/m (a line has none), the polygon area E = 0.01 and the
-/// angle band 0.01 rad, a position tolerance of 0.5 mm (the 2R has no orientation to keep,
-/// so the orientation bound is 1 rad, never reached).
-pub const EXAMPLE_363_TOLERANCES: Tolerances = Tolerances {
+/// The tolerances Example 363 is approximated with (the slides state none): a position
+/// tolerance of 0.5 mm (the 2R has no orientation to keep, so the orientation bound is 1 rad,
+/// never reached). Its segmentation is [`EXAMPLE_363_SEGMENTATION`].
+pub const EXAMPLE_363_TOLERANCES: Tolerances = Tolerances::new(5e-4, 1.0);
+
+/// The segmentation Example 363 is approximated with (the slides state none): the
+/// curvature bound 1/m (a line has none), the polygon area E = 0.01 and the angle band
+/// 0.01 rad. On a line the derived defaults give the same knots; these are kept so that the
+/// example's figures do not depend on them.
+pub const EXAMPLE_363_SEGMENTATION: SegmentationTolerances = SegmentationTolerances {
     curvature: 1.0,
     polygon_area: 0.01,
     angle: 0.01,
-    position: 5e-4,
-    orientation: 1.0,
 };
+
+/// The settings Example 363 is approximated with: [`Settings::default`] with
+/// [`EXAMPLE_363_SEGMENTATION`].
+#[must_use]
+pub fn example_363_settings() -> Settings {
+    Settings {
+        segmentation: Segmentation::given(EXAMPLE_363_SEGMENTATION),
+        ..Settings::default()
+    }
+}
 
 /// An example's conditions refused by a constructor (it would mean a constant above was
 /// edited into something invalid).

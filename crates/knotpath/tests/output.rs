@@ -6,9 +6,11 @@
 //! Also: the quartic methods' knots graded out of the recursion's unstable band, the
 //! tolerance that cannot be met, and the path through a singularity.
 
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+};
 use knotpath::cartesian::{
-    CartesianPath, CornerPath, GraphCurve, LinePath, THESIS_CONFIGURATION, THESIS_TOLERANCES,
-    ThesisCycloid, Tolerances, thesis_arm,
+    CartesianPath, CornerPath, GraphCurve, LinePath, ThesisCycloid, Tolerances,
 };
 use knotpath::kinematics::{Arm, Elbow, Planar2R, Puma560Dh, Singularity};
 use knotpath::pipeline::{
@@ -144,6 +146,7 @@ where
     };
     for method in METHODS {
         let plan = match Pipeline::new(arm, configuration, path, tolerances)
+            .settings(thesis_settings())
             .spline(method)
             .plan()
         {
@@ -194,11 +197,7 @@ where
 }
 
 fn tolerances(position: f64, orientation: f64) -> Tolerances {
-    Tolerances {
-        position,
-        orientation,
-        ..THESIS_TOLERANCES
-    }
+    Tolerances::new(position, orientation)
 }
 
 fn planar_tip(q: &[f64; 2]) -> (Vector3<f64>, Option<Matrix3<f64>>) {
@@ -468,6 +467,7 @@ fn the_thesis_knots_are_graded_out_of_the_unstable_band() {
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
     let plan = |checks| {
         Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+            .settings(thesis_settings())
             .spline(SplineChoice::Procedure1)
             .checks(checks)
             .plan()
@@ -507,7 +507,7 @@ fn a_tolerance_that_cannot_be_met_is_refused_with_where_and_by_how_much() {
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
     let capped = knotpath::cartesian::Settings {
         max_knots: 40,
-        ..Default::default()
+        ..thesis_settings()
     };
     let e = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
         .end_states(EndStates::Rest)
@@ -560,6 +560,7 @@ fn a_line_through_the_wrist_singularity_is_refused() {
         .expect("reachable")
         .configuration;
     let e = Pipeline::new(&arm, configuration, &path, tolerances(1e-4, 1e-3))
+        .settings(thesis_settings())
         .plan()
         .expect_err("through the wrist singularity");
     match &e {
@@ -590,6 +591,7 @@ fn splines_that_leave_the_tolerance_are_refined_until_they_hold_it() {
     let tolerance = tolerances(1e-4, 1.0);
     for method in METHODS {
         let request = Pipeline::new(&arm, Elbow::Down, &path, tolerance)
+            .settings(thesis_settings())
             .spline(method)
             .end_states(EndStates::Rest);
         let reported = request

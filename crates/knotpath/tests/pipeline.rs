@@ -17,7 +17,8 @@ use knotpath::pipeline::{
 use knotpath::profiles::{Polynomial, Profile};
 use knotpath::slides::{self, EXAMPLE_363_TOLERANCES};
 use knotpath::splines::EndState;
-use knotpath::tracking::{StepperMotor, TrackingError, TrackingSettings, thesis_motors};
+use knotpath::tracking::table_iv::thesis_motors;
+use knotpath::tracking::{StepperMotor, TrackingError, TrackingSettings};
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix2, Point3, UnitQuaternion, Vector2, Vector3};
@@ -54,6 +55,7 @@ fn end_states_from_the_path_match_the_jacobian() {
     let arm = Planar2R::new(L, L).expect("valid");
     let path = moving_line();
     let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .plan()
         .expect("reachable");
     for (knot, end) in [(plan.knots[0], 0), (plan.knots[plan.knots.len() - 1], 1)] {
@@ -76,6 +78,7 @@ fn end_states_from_the_path_match_the_jacobian() {
     }
     // At rest instead, the splines stop where the path does not.
     let rest = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .end_states(EndStates::Rest)
         .plan()
         .expect("reachable");
@@ -97,12 +100,14 @@ fn given_end_states_are_used_and_counted() {
         (EndState::REST, EndState::REST),
     ];
     let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .end_states(EndStates::Given(given.clone()))
         .plan()
         .expect("reachable");
     assert_eq!(plan.end_states, given);
     close(plan.splines[0].velocity(0.0), 0.01, 1e-12);
     let error = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .end_states(EndStates::Given(given[..1].to_vec()))
         .plan()
         .expect_err("one pair for two joints");
@@ -135,6 +140,7 @@ fn knots_are_added_when_the_method_needs_more() {
         // Reported only: splines through two or three knots 10 s apart are far from the
         // path (and Procedure 1's leaves the joint limits), which enforced checks refuse.
         let plan = Pipeline::new(&arm, Elbow::Down, &path, loose)
+            .settings(slides::example_363_settings())
             .spline(choice)
             .checks(OutputChecks::Report)
             .plan()
@@ -164,7 +170,7 @@ fn added_knots_respect_the_knot_cap() {
     };
     let capped = Settings {
         max_knots: 2,
-        ..Settings::default()
+        ..slides::example_363_settings()
     };
     let e = Pipeline::new(&arm, Elbow::Down, &path, loose)
         .spline(SplineChoice::Procedure1)
@@ -184,7 +190,10 @@ fn added_knots_respect_the_knot_cap() {
 fn errors_name_the_stage_and_the_value() {
     let (arm, path) = slides::example_363().expect("valid");
     let plan = |p: Pipeline<'_, Planar2R, _>| p.plan().expect_err("refused");
-    let base = || Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES);
+    let base = || {
+        Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .settings(slides::example_363_settings())
+    };
     for samples in [0, MAX_SPLINE_CHECK_SAMPLES + 1] {
         let e = plan(base().check_samples(samples));
         assert!(
@@ -195,7 +204,8 @@ fn errors_name_the_stage_and_the_value() {
         position: -1.0,
         ..EXAMPLE_363_TOLERANCES
     };
-    let e = plan(Pipeline::new(&arm, Elbow::Down, &path, bad));
+    let e =
+        plan(Pipeline::new(&arm, Elbow::Down, &path, bad).settings(slides::example_363_settings()));
     assert!(matches!(e, PipelineError::Cartesian(_)), "{e}");
     assert!(e.to_string().contains("-1"), "{e}");
     // A path out of reach: the 2R's reach is 0.5 m.
@@ -206,6 +216,7 @@ fn errors_name_the_stage_and_the_value() {
     )
     .expect("valid");
     let e = Pipeline::new(&arm, Elbow::Down, &far, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .plan()
         .expect_err("unreachable");
     assert!(
@@ -239,6 +250,7 @@ fn tracked_by_motors_the_report_carries_each_motor() {
         .map(|m| m.with_gear_ratio(1.0).expect("positive"))
         .collect();
     let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .motors(&motors, TrackingSettings::default())
         .plan()
         .expect("trackable");
@@ -278,6 +290,7 @@ proptest! {
         // Every such line is inside the reach (0 < |p| < 0.5 m): only a pose the inverse
         // cannot take (none expected) may fail, and then with the kinematics' error.
         let plan = match Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+.settings(slides::example_363_settings())
             .spline(choice)
             .end_states(ends)
             .plan()
@@ -348,6 +361,7 @@ fn an_end_across_a_joint_limit_is_refused() {
         ..EXAMPLE_363_TOLERANCES
     };
     let e = Pipeline::new(&arm, Elbow::Down, &path, loose)
+        .settings(slides::example_363_settings())
         .plan()
         .expect_err("θ1 leaves its limits");
     assert!(
@@ -383,6 +397,7 @@ fn an_end_at_a_singularity_is_refused() {
     };
     for path in [radial(0.2, 0.1), radial(0.0, 0.0), slow] {
         let e = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .settings(slides::example_363_settings())
             .plan()
             .expect_err("a singular end");
         assert!(
@@ -400,6 +415,7 @@ fn an_end_at_a_singularity_is_refused() {
         // Given end states, the path still ends on the elbow singularity (the 2R stretched):
         // refused with the checks enforced, planned when they are only reported.
         let e = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .settings(slides::example_363_settings())
             .end_states(EndStates::Rest)
             .plan()
             .expect_err("a path ending on a singularity");
@@ -413,6 +429,7 @@ fn an_end_at_a_singularity_is_refused() {
         );
         assert!(e.to_string().contains("elbow singularity"), "{e}");
         Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .settings(slides::example_363_settings())
             .end_states(EndStates::Rest)
             .checks(OutputChecks::Report)
             .plan()
@@ -430,6 +447,7 @@ fn a_late_start_changes_nothing() {
         let path = GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity())
             .expect("valid path");
         Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .settings(slides::example_363_settings())
             .plan()
             .expect("reachable")
     };
@@ -468,6 +486,7 @@ fn a_path_too_short_for_its_time_is_refused() {
         GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid")
     };
     let e = Pipeline::new(&arm, Elbow::Down, &line(1e9, 1e-6), EXAMPLE_363_TOLERANCES)
+        .settings(slides::example_363_settings())
         .plan()
         .expect_err("too short for its time");
     assert!(
@@ -482,6 +501,7 @@ fn a_path_too_short_for_its_time_is_refused() {
         &line(1.7e9, duration),
         EXAMPLE_363_TOLERANCES,
     )
+    .settings(slides::example_363_settings())
     .plan()
     .expect("4,000 ulps are enough");
     let early = Pipeline::new(
@@ -490,6 +510,7 @@ fn a_path_too_short_for_its_time_is_refused() {
         &line(0.0, duration),
         EXAMPLE_363_TOLERANCES,
     )
+    .settings(slides::example_363_settings())
     .plan()
     .expect("plans");
     for (a, b) in early.end_states.iter().zip(&late.end_states) {
@@ -514,6 +535,7 @@ fn smooth_rest_ends_plan_at_any_time_scale() {
         let path = GraphCurve::planar(quintic, affine(0.5, 0.1), UnitQuaternion::identity())
             .expect("valid");
         let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+            .settings(slides::example_363_settings())
             .plan()
             .unwrap_or_else(|e| panic!("T = {duration}: {e}"));
         for (start, end) in &plan.end_states {

@@ -9,12 +9,12 @@
 mod common;
 
 use common::{close, fmt};
-use knotpath::avoidance::{Adjustment, Mode, Plan, Settings, paper, plan_points};
+use knotpath::avoidance::{Adjustment, AvoidancePlan, Mode, Settings, paper, plan_points};
 use knotpath::kinematics::Sir1;
 use nalgebra::{Point3, Vector3};
 
 /// The planned (or straight) path of an example.
-fn example(points: [[f64; 3]; 2]) -> (Sir1, Plan) {
+fn example(points: [[f64; 3]; 2]) -> (Sir1, AvoidancePlan) {
     let (arm, obstacle) = (paper::arm(), paper::obstacle().expect("D > R"));
     let (p0, pf) = paper::end_points(points);
     let plan =
@@ -35,7 +35,7 @@ fn cube_distance(p: &Point3<f64>) -> f64 {
 /// at `instants` + 1 times and `points` + 1 points per link.
 fn brute_force(
     arm: &Sir1,
-    plan: &Plan,
+    plan: &AvoidancePlan,
     straight: bool,
     instants: usize,
     points: usize,
@@ -62,7 +62,7 @@ fn brute_force(
     (sphere, cube)
 }
 
-fn summary(name: &str, plan: &Plan) -> String {
+fn summary(name: &str, plan: &AvoidancePlan) -> String {
     let mut out = format!(
         "{name}: mode {:?}, {} via points ({} adjusted), {} refinements, margin {} m\n",
         plan.mode,
@@ -110,7 +110,7 @@ fn summary(name: &str, plan: &Plan) -> String {
 /// Plans an example and checks it against the brute force: the straight path collides (by
 /// the independent check and by the crate's), the planned one clears both the sphere and the
 /// cube, and the brute force finds nothing below the crate's certified bound.
-fn planned(name: &str, points: [[f64; 3]; 2], mode: Mode) -> (Sir1, Plan) {
+fn planned(name: &str, points: [[f64; 3]; 2], mode: Mode) -> (Sir1, AvoidancePlan) {
     let (arm, plan) = example(points);
     assert_eq!(plan.mode, Some(mode), "{name}");
     let (sphere, cube) = brute_force(&arm, &plan, true, 200, 50);

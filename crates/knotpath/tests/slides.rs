@@ -279,6 +279,7 @@ fn example_363_two_link_arm_along_a_line() {
     // checks reported, not enforced: enforced, Procedure 1's knots would be graded anew).
     let tolerances = slides::EXAMPLE_363_TOLERANCES;
     let plan = Pipeline::new(&robot, Elbow::Down, &path, tolerances)
+        .settings(slides::example_363_settings())
         .spline(SplineChoice::Procedure1)
         .checks(OutputChecks::Report)
         .plan()
@@ -326,6 +327,7 @@ fn example_363_two_link_arm_along_a_line() {
     // With the defaults (the reference, checks enforced) the splines themselves hold the
     // 0.5 mm along the whole line, on the Cartesian stage's own knots.
     let enforced = Pipeline::new(&robot, Elbow::Down, &path, tolerances)
+        .settings(slides::example_363_settings())
         .plan()
         .unwrap();
     let e = &enforced.report;

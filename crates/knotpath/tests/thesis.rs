@@ -8,20 +8,23 @@
 mod common;
 
 use common::{fmt, knots, report};
-use knotpath::cartesian::{
-    CartesianPath, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm,
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 };
+use knotpath::cartesian::{CartesianPath, ThesisCycloid};
 use knotpath::pipeline::{
     EndStates, JointSpline, OutputChecks, Pipeline, PipelinePlan, SplineChoice,
 };
 use knotpath::profiles::Profile;
-use knotpath::tracking::{TrackingSettings, thesis_motors};
+use knotpath::tracking::TrackingSettings;
+use knotpath::tracking::table_iv::thesis_motors;
 
 fn thesis_plan(spline: SplineChoice) -> PipelinePlan<[f64; 6]> {
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
     // The thesis's own results: its knots, reported (enforced, the rest end states would need
     // accelerations far beyond the arm's limits, and Procedure 1's knots would be graded).
     Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
         .spline(spline)
         .end_states(EndStates::Rest)
         .checks(OutputChecks::Report)
@@ -125,6 +128,7 @@ fn rest_end_states_leave_the_tolerance_on_a_moving_path() {
     }
     let plan = |spline, ends| {
         Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+            .settings(thesis_settings())
             .spline(spline)
             .end_states(ends)
             .checks(OutputChecks::Report)

@@ -8,7 +8,7 @@ mod common;
 use criterion::{Criterion, criterion_group, criterion_main};
 use knotpath_profiles::Polynomial;
 use knotpath_splines::{EndState, QuarticSpline};
-use knotpath_tracking::{TrackingSettings, thesis_motors, track};
+use knotpath_tracking::{TrackingSettings, table_iv, track};
 use std::hint::black_box;
 
 /// Six Procedure 1 splines over [0, 1] s through 11 knots each, samples of
@@ -16,7 +16,7 @@ use std::hint::black_box;
 /// motor's limit (followed exactly), with 4 it is four times the limit (the motors lag).
 fn six_splines(fraction: f64) -> Vec<QuarticSpline> {
     let times: Vec<f64> = (0..=10).map(|k| f64::from(k) * 0.1).collect();
-    thesis_motors()
+    table_iv::thesis_motors()
         .iter()
         .map(|motor| {
             let pi = std::f64::consts::PI;
@@ -32,7 +32,7 @@ fn six_splines(fraction: f64) -> Vec<QuarticSpline> {
 }
 
 fn bench(c: &mut Criterion) {
-    let motors = thesis_motors();
+    let motors = table_iv::thesis_motors();
     let recorded = TrackingSettings::default();
     let reports_only = TrackingSettings {
         record_positions: false,

@@ -9,11 +9,11 @@
 mod common;
 
 use knotpath_profiles::Profile;
-use knotpath_tracking::{TrackingSettings, thesis_motors, track};
+use knotpath_tracking::{TrackingSettings, table_iv, track};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (plan, splines) = common::thesis_trajectory();
-    let motors = thesis_motors();
+    let motors = table_iv::thesis_motors();
     for settle in [0.0, 0.5] {
         let settings = TrackingSettings {
             settle_time: settle,

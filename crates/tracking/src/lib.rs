@@ -7,8 +7,9 @@
 //! squared distance. This crate implements that choice ([`choose_step`]) for every joint of a
 //! trajectory at once ([`track`]), with any [`Profile`](knotpath_profiles::Profile) per joint
 //! (a spline of `knotpath-splines`, a polynomial, a trapezoid, …), inside the motor's
-//! pulse-rate and acceleration limits ([`StepperMotor`]). The thesis's motor (its Table IV)
-//! and the PUMA 560's gears are in [`table_iv`].
+//! pulse-rate and acceleration limits ([`StepperMotor`]). The thesis's motor (its Table IV,
+//! [`table_iv::motor`]) and the PUMA 560's gears ([`table_iv::thesis_motors`]) are in
+//! [`table_iv`].
 //!
 //! The result ([`Tracking`]) holds per joint the pulse trains (time, direction, count), the
 //! desired and commanded positions at every step time, and a [`JointReport`]: maximum and RMS
@@ -18,7 +19,8 @@
 //! # Example
 //! ```
 //! use knotpath_profiles::{Polynomial, Profile};
-//! use knotpath_tracking::{TrackingSettings, thesis_motors, track};
+//! use knotpath_tracking::table_iv::thesis_motors;
+//! use knotpath_tracking::{TrackingSettings, track};
 //! // Two PUMA joints: joint 1 turns slowly, joint 2 faster than its motor allows (Table IV
 //! // motors behind the PUMA gears: joint 1 accelerates at most 0.28 rad/s², joint 2 0.16).
 //! let slow = Polynomial::cubic(0.0, 1.0, 0.0, 0.02, 0.0, 0.0)?; // peak 0.12 rad/s²
@@ -35,7 +37,7 @@
 //!
 //! # Units
 //! Joint angles in rad, times in s; motor figures at the motor shaft in rad/s and rad/s²
-//! ([`StepperMotor::table_iv`] converts Table IV's rev/s and deg/s² once). Inside the step
+//! ([`table_iv::motor`] converts Table IV's rev/s and deg/s² once). Inside the step
 //! loop positions are counted in steps.
 
 mod error;
@@ -46,8 +48,7 @@ pub mod table_iv;
 mod tracker;
 
 pub use error::TrackingError;
-pub use motor::StepperMotor;
+pub use motor::{MotorParameters, StepperMotor};
 pub use report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking};
 pub use step::{Limit, choose_step};
-pub use table_iv::{PUMA560_GEAR_RATIOS, thesis_motors};
 pub use tracker::{MAX_STEP_TIMES, MotorStart, TrackingSettings, check_settings, track};

@@ -4,6 +4,66 @@ use std::f64::consts::TAU;
 
 use crate::error::{TrackingError, positive};
 
+/// A motor's data-sheet figures as plain data, unchecked: what [`StepperMotor::new`] takes,
+/// in SI units at the motor shaft. The serde form of a [`StepperMotor`] (with the `serde`
+/// feature), in the job file's spelling; `gear_ratio` may be left out (1, a direct drive).
+///
+/// ```
+/// use knotpath_tracking::{MotorParameters, StepperMotor};
+/// let parameters = MotorParameters {
+///     steps_per_revolution: 200,
+///     max_speed: 100.0,
+///     max_acceleration: 50.0,
+///     max_pulse_rate: 10_000.0,
+///     gear_ratio: 1.0,
+/// };
+/// let motor = StepperMotor::try_from(parameters)?;
+/// assert_eq!(motor.parameters(), parameters);
+/// assert!(StepperMotor::try_from(MotorParameters { gear_ratio: 0.0, ..parameters }).is_err());
+/// # Ok::<(), knotpath_tracking::TrackingError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct MotorParameters {
+    /// Full steps (or microsteps) per motor turn.
+    pub steps_per_revolution: u32,
+    /// Top shaft speed, rad/s.
+    pub max_speed: f64,
+    /// The largest change of shaft speed, rad/s².
+    pub max_acceleration: f64,
+    /// The fastest pulse train the driver accepts, Hz.
+    pub max_pulse_rate: f64,
+    /// Motor turns per joint turn (1 for a direct drive, the serde default).
+    #[cfg_attr(feature = "serde", serde(default = "direct_drive"))]
+    pub gear_ratio: f64,
+}
+
+/// The gear ratio of a direct drive: the serde default of [`MotorParameters::gear_ratio`].
+#[cfg(feature = "serde")]
+fn direct_drive() -> f64 {
+    1.0
+}
+
+impl TryFrom<MotorParameters> for StepperMotor {
+    type Error = TrackingError;
+
+    /// [`StepperMotor::from_parameters`].
+    fn try_from(parameters: MotorParameters) -> Result<Self, TrackingError> {
+        Self::from_parameters(parameters)
+    }
+}
+
+impl From<StepperMotor> for MotorParameters {
+    /// [`StepperMotor::parameters`].
+    fn from(motor: StepperMotor) -> Self {
+        motor.parameters()
+    }
+}
+
 /// A stepper motor and the gear between it and its joint.
 ///
 /// Everything is stored in SI units at the **motor shaft**: the motor turns `gear_ratio` times
@@ -13,15 +73,23 @@ use crate::error::{TrackingError, positive};
 /// [`max_step_rate`](Self::max_step_rate) (the lower of the pulse-rate limit and the top speed)
 /// and never changes its rate faster than [`max_step_acceleration`](Self::max_step_acceleration).
 ///
+/// With the `serde` feature a motor is read and written as its [`MotorParameters`], and a
+/// motor read is checked by [`StepperMotor::new`] like any other.
+///
 /// ```
-/// use knotpath_tracking::StepperMotor;
+/// use knotpath_tracking::table_iv;
 /// // Table IV of the thesis, behind the PUMA 560's joint-1 gear (62.6:1).
-/// let motor = StepperMotor::table_iv().with_gear_ratio(62.6111)?;
+/// let motor = table_iv::motor().with_gear_ratio(62.6111)?;
 /// assert_eq!(motor.max_step_rate(), 20_000.0); // 50 rev/s · 400 steps = 20 kHz
 /// assert!((motor.resolution() - 2.509e-4).abs() < 1e-7); // rad of joint per step
 /// # Ok::<(), knotpath_tracking::TrackingError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "MotorParameters", into = "MotorParameters")
+)]
 pub struct StepperMotor {
     steps_per_revolution: u32,
     max_speed: f64,
@@ -65,22 +133,48 @@ impl StepperMotor {
         .checked()
     }
 
-    /// The motor of the thesis's Table IV, driving its joint directly (gear ratio 1): 400 steps
-    /// per revolution, 50 rev/s, 999 deg/s² (the top of its acceleration range), 20 kHz.
+    /// A motor from its [`MotorParameters`], checked as by [`new`](Self::new).
     ///
-    /// See [`crate::table_iv`] for the figures in the table's units and
-    /// [`crate::thesis_motors`] for the six PUMA 560 joints with their gears.
-    #[must_use]
-    pub fn table_iv() -> Self {
-        use crate::table_iv::{
-            ACCELERATION_DEG_PER_S2, MAX_PULSE_RATE_HZ, SPEED_REV_PER_S, STEPS_PER_REVOLUTION,
-        };
+    /// # Errors
+    /// As [`new`](Self::new).
+    pub fn from_parameters(parameters: MotorParameters) -> Result<Self, TrackingError> {
+        let MotorParameters {
+            steps_per_revolution,
+            max_speed,
+            max_acceleration,
+            max_pulse_rate,
+            gear_ratio,
+        } = parameters;
+        Self::new(
+            steps_per_revolution,
+            max_speed,
+            max_acceleration,
+            max_pulse_rate,
+            gear_ratio,
+        )
+    }
+
+    /// A motor from parameters the caller knows to pass [`new`](Self::new)'s checks
+    /// (constants of the crate's own).
+    pub(crate) const fn trusted(parameters: MotorParameters) -> Self {
         Self {
-            steps_per_revolution: STEPS_PER_REVOLUTION,
-            max_speed: SPEED_REV_PER_S * TAU,
-            max_acceleration: ACCELERATION_DEG_PER_S2.to_radians(),
-            max_pulse_rate: MAX_PULSE_RATE_HZ,
-            gear_ratio: 1.0,
+            steps_per_revolution: parameters.steps_per_revolution,
+            max_speed: parameters.max_speed,
+            max_acceleration: parameters.max_acceleration,
+            max_pulse_rate: parameters.max_pulse_rate,
+            gear_ratio: parameters.gear_ratio,
+        }
+    }
+
+    /// The figures it was built from.
+    #[must_use]
+    pub fn parameters(&self) -> MotorParameters {
+        MotorParameters {
+            steps_per_revolution: self.steps_per_revolution,
+            max_speed: self.max_speed,
+            max_acceleration: self.max_acceleration,
+            max_pulse_rate: self.max_pulse_rate,
+            gear_ratio: self.gear_ratio,
         }
     }
 

@@ -17,8 +17,17 @@
 //! the default keeps the PUMA 560's own transmission: the gear ratios of Armstrong, Khatib and
 //! Burdick (1986), as the Robotics Toolbox carries them (their signs, which give the motor's
 //! sense of rotation, dropped). Behind them a step moves joint 1 by 0.0144° (0.25 mrad).
+//!
+//! ```
+//! use knotpath_tracking::table_iv;
+//! let motor = table_iv::motor();
+//! assert_eq!(motor.steps_per_revolution(), table_iv::STEPS_PER_REVOLUTION);
+//! assert_eq!(table_iv::thesis_motors()[0].gear_ratio(), table_iv::PUMA560_GEAR_RATIOS[0]);
+//! ```
 
-use crate::motor::StepperMotor;
+use std::f64::consts::TAU;
+
+use crate::motor::{MotorParameters, StepperMotor};
 
 /// Table IV: steps per motor revolution.
 pub const STEPS_PER_REVOLUTION: u32 = 400;
@@ -36,10 +45,26 @@ pub const MAX_PULSE_RATE_HZ: f64 = 20_000.0;
 /// and Burdick 1986).
 pub const PUMA560_GEAR_RATIOS: [f64; 6] = [62.6111, 107.815, 53.7063, 76.0364, 71.923, 76.686];
 
-/// The six motors of the thesis's simulation: the Table IV motor behind each of the PUMA 560's
-/// gears ([`PUMA560_GEAR_RATIOS`]).
+/// The motor of Table IV, driving its joint directly (gear ratio 1), in SI units at the
+/// shaft: 400 steps per revolution, 50 rev/s, 999 deg/s² (the top of its acceleration range),
+/// 20 kHz.
+#[must_use]
+pub fn motor() -> StepperMotor {
+    // Positive constants whose resolution, rates and accelerations are normal numbers, so
+    // they need no check.
+    StepperMotor::trusted(MotorParameters {
+        steps_per_revolution: STEPS_PER_REVOLUTION,
+        max_speed: SPEED_REV_PER_S * TAU,
+        max_acceleration: ACCELERATION_DEG_PER_S2.to_radians(),
+        max_pulse_rate: MAX_PULSE_RATE_HZ,
+        gear_ratio: 1.0,
+    })
+}
+
+/// The six motors of the thesis's simulation: the Table IV [`motor`] behind each of the PUMA
+/// 560's gears ([`PUMA560_GEAR_RATIOS`]).
 #[must_use]
 pub fn thesis_motors() -> [StepperMotor; 6] {
     // The ratios are positive constants, so they need no check.
-    PUMA560_GEAR_RATIOS.map(|gear_ratio| StepperMotor::table_iv().geared(gear_ratio))
+    PUMA560_GEAR_RATIOS.map(|gear_ratio| motor().geared(gear_ratio))
 }

@@ -17,6 +17,11 @@ const EXACT_STEPS: f64 = 9_007_199_254_740_992.0;
 
 /// How a motor is moving at the first step time.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum MotorStart {
     /// At rest (the default): a motor before its move. A profile that starts moving then
     /// shows as an acceleration limit at the start.
@@ -32,6 +37,11 @@ const BLOCK: usize = 256;
 
 /// How to track.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(default, deny_unknown_fields)
+)]
 pub struct TrackingSettings {
     /// The time between step times, s. `None` (the default) takes the time the slowest motor
     /// needs for one step at its fastest step rate: the thesis's "time it takes for the shaft
@@ -100,10 +110,10 @@ impl Default for TrackingSettings {
 /// # Example
 /// ```
 /// use knotpath_profiles::Polynomial;
-/// use knotpath_tracking::{StepperMotor, TrackingSettings, track};
+/// use knotpath_tracking::{TrackingSettings, track};
 /// // Joint 1 of the PUMA 560 turns 0.1 rad in 2 s behind the Table IV motor.
 /// let q = Polynomial::cubic(0.0, 2.0, 0.0, 0.1, 0.0, 0.0)?;
-/// let motor = StepperMotor::table_iv().with_gear_ratio(62.6111)?;
+/// let motor = knotpath_tracking::table_iv::motor().with_gear_ratio(62.6111)?;
 /// let tracking = track(&[q], &[motor], &TrackingSettings::default())?;
 /// let report = &tracking.joints[0].report;
 /// assert!(report.max_error <= 0.5 * report.resolution * (1.0 + 1e-9));
@@ -152,7 +162,8 @@ pub fn track<P: Profile>(
 /// As [`track`], for everything but the profiles' values.
 ///
 /// ```
-/// use knotpath_tracking::{TrackingError, TrackingSettings, check_settings, thesis_motors};
+/// use knotpath_tracking::table_iv::thesis_motors;
+/// use knotpath_tracking::{TrackingError, TrackingSettings, check_settings};
 /// let too_short = TrackingSettings { step_period: Some(1e-6), ..TrackingSettings::default() };
 /// let e = check_settings(&thesis_motors(), &too_short, 0.0, 1.0).unwrap_err();
 /// assert!(matches!(e, TrackingError::StepPeriodTooShort { .. }));

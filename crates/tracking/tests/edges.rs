@@ -4,7 +4,7 @@
 
 use knotpath_profiles::{Polynomial, Profile, State};
 use knotpath_tracking::{
-    MotorStart, StepperMotor, TrackingError, TrackingSettings, choose_step, thesis_motors, track,
+    MotorStart, StepperMotor, TrackingError, TrackingSettings, choose_step, table_iv, track,
 };
 
 /// A joint that holds `position` rad over [start, start + 1].
@@ -30,7 +30,7 @@ impl Profile for Hold {
 
 #[test]
 fn positions_beyond_exact_steps_are_refused_and_the_choice_saturates() {
-    let motor = StepperMotor::table_iv();
+    let motor = table_iv::motor();
     let far = Hold {
         start: 0.0,
         position: 1.000_000_1 * 2f64.powi(63) * motor.resolution(),
@@ -51,7 +51,7 @@ fn positions_beyond_exact_steps_are_refused_and_the_choice_saturates() {
 /// keeps the bound.
 #[test]
 fn rounding_slack_does_not_hide_an_acceleration_far_from_zero() {
-    let motor = thesis_motors()[0];
+    let motor = table_iv::thesis_motors()[0];
     let h = 5.0 * motor.joint_max_acceleration() / 6.0; // cubic: peak 6h/T² = 5 a
     let q = Polynomial::cubic(0.0, 1.0, 1e6, 1e6 + h, 0.0, 0.0).expect("cubic");
     let tracking = track(&[q], &[motor], &TrackingSettings::default()).expect("tracks");
@@ -75,7 +75,7 @@ fn rounding_slack_does_not_hide_an_acceleration_far_from_zero() {
 /// one can carry one pulse per step time only, and its report says so.
 #[test]
 fn a_common_period_caps_the_faster_motor_and_the_report_says_so() {
-    let fast = StepperMotor::table_iv();
+    let fast = table_iv::motor();
     let slow = StepperMotor::new(400, 50.0 * std::f64::consts::TAU, 1e4, 15_000.0, 1.0)
         .expect("a 15 kHz motor");
     let q = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0).expect("cubic");
@@ -94,7 +94,7 @@ fn a_common_period_caps_the_faster_motor_and_the_report_says_so() {
 /// start); started at the profile's velocity it follows within half a step.
 #[test]
 fn a_moving_start_follows_a_profile_that_starts_moving() {
-    let motor = thesis_motors()[0];
+    let motor = table_iv::thesis_motors()[0];
     let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.5, 0.5).expect("0.5 rad/s throughout");
     let at_rest = track(&[q], &[motor], &TrackingSettings::default()).expect("tracks");
     let limit = at_rest.joints[0]
@@ -116,7 +116,7 @@ fn a_moving_start_follows_a_profile_that_starts_moving() {
 fn degenerate_motor_figures_are_refused() {
     let e = StepperMotor::new(400, 1e-320, 1.0, 2e4, 1.0).expect_err("subnormal step rate");
     assert!(matches!(e, TrackingError::Degenerate { .. }), "{e}");
-    let e = StepperMotor::table_iv()
+    let e = table_iv::motor()
         .with_gear_ratio(1e308)
         .expect_err("resolution underflows");
     assert!(
@@ -136,7 +136,7 @@ fn degenerate_motor_figures_are_refused() {
 /// A period longer than the whole move still takes the move's end as a second step time.
 #[test]
 fn a_period_longer_than_the_span_still_reaches_the_end() {
-    let motor = StepperMotor::table_iv()
+    let motor = table_iv::motor()
         .with_max_acceleration(1e12)
         .expect("acceleration");
     let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.0, 0.0).expect("cubic");
@@ -153,7 +153,7 @@ fn a_period_longer_than_the_span_still_reaches_the_end() {
 
 #[test]
 fn far_time_origins_are_refused() {
-    let motor = thesis_motors()[0];
+    let motor = table_iv::thesis_motors()[0];
     let q = Polynomial::cubic(1e9, 1e9 + 1.0, 0.0, 0.01, 0.0, 0.0).expect("cubic");
     let e = track(&[q], &[motor], &TrackingSettings::default()).expect_err("imprecise");
     assert!(matches!(e, TrackingError::ImpreciseTimes { .. }), "{e}");
@@ -165,7 +165,7 @@ fn far_time_origins_are_refused() {
 
 #[test]
 fn the_pulse_cap_rounds_relative_to_the_period() {
-    let motor = StepperMotor::table_iv();
+    let motor = table_iv::motor();
     assert_eq!(motor.pulses_per_step_time((3.0 - 5e-10) / 20_000.0), 2);
     assert_eq!(motor.pulses_per_step_time(3.0 / 20_000.0), 3);
     assert_eq!(motor.pulses_per_step_time(1.0 / 20_000.0), 1);
@@ -175,7 +175,7 @@ fn the_pulse_cap_rounds_relative_to_the_period() {
 
 #[test]
 fn a_joint_that_never_errs_reports_its_first_step_time() {
-    let motor = thesis_motors()[0];
+    let motor = table_iv::thesis_motors()[0];
     let still = Hold {
         start: 5.0,
         position: 0.0,

@@ -3,7 +3,7 @@
 //! reported.
 
 use knotpath_profiles::{Polynomial, Profile};
-use knotpath_tracking::{StepperMotor, TrackingSettings, thesis_motors, track};
+use knotpath_tracking::{StepperMotor, TrackingSettings, table_iv, track};
 use proptest::prelude::*;
 
 /// A rest-to-rest cubic or quintic over [t0, t0 + T] whose peak acceleration and speed are
@@ -46,7 +46,7 @@ proptest! {
         q0 in -3.0f64..3.0,
         fraction in -0.95f64..0.95,
     ) {
-        let motor = thesis_motors()[joint];
+        let motor = table_iv::thesis_motors()[joint];
         let q = scaled_move(&motor, quintic, t0, duration, q0, fraction);
         let tracking = track(&[&q], &[motor], &TrackingSettings::default()).expect("tracks");
         let track = &tracking.joints[0];
@@ -76,7 +76,7 @@ proptest! {
         fraction in 2.0f64..50.0,
         reverse in any::<bool>(),
     ) {
-        let motor = thesis_motors()[joint];
+        let motor = table_iv::thesis_motors()[joint];
         let signed = if reverse { -fraction } else { fraction };
         let q = scaled_move(&motor, quintic, 0.0, duration, q0, signed);
         let settings = TrackingSettings { settle_time: 0.5, ..TrackingSettings::default() };

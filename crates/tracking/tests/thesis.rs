@@ -7,7 +7,7 @@ mod common;
 
 use knotpath_profiles::Profile;
 use knotpath_splines::QuarticSpline;
-use knotpath_tracking::{StepperMotor, Tracking, TrackingSettings, thesis_motors, track};
+use knotpath_tracking::{StepperMotor, Tracking, TrackingSettings, table_iv, track};
 use std::fmt::Write;
 
 fn thesis_splines() -> Vec<QuarticSpline> {
@@ -74,7 +74,7 @@ fn table(splines: &[QuarticSpline], motors: &[StepperMotor], tracking: &Tracking
 #[test]
 fn thesis_joints_behind_the_puma_gears() {
     let splines = thesis_splines();
-    let motors = thesis_motors();
+    let motors = table_iv::thesis_motors();
     let tracking = track(&splines, &motors, &TrackingSettings::default()).expect("tracks");
     assert_eq!(tracking.step_times, 19_801); // 0.99 s at 50 µs
     for (joint, (track, spline)) in tracking.joints.iter().zip(&splines).enumerate() {
@@ -93,7 +93,7 @@ fn thesis_joints_behind_the_puma_gears() {
 #[test]
 fn thesis_joints_on_direct_drives() {
     let splines = thesis_splines();
-    let motors = [StepperMotor::table_iv(); 6];
+    let motors = [table_iv::motor(); 6];
     let tracking = track(&splines, &motors, &TrackingSettings::default()).expect("tracks");
     for joint in 0..3 {
         let track = &tracking.joints[joint];

@@ -3,7 +3,7 @@
 
 use knotpath_profiles::{Limits, Polynomial, Profile, State, Trapezoidal};
 use knotpath_tracking::{
-    Direction, Limit, StepperMotor, TrackingError, TrackingSettings, thesis_motors, track,
+    Direction, Limit, StepperMotor, TrackingError, TrackingSettings, table_iv, track,
 };
 
 /// The bound every test of "within half a step" uses: half a step, with 1e-9 of it for
@@ -14,7 +14,7 @@ fn half_step(resolution: f64) -> f64 {
 
 /// The PUMA joint-1 motor: Table IV behind 62.6111:1.
 fn joint1() -> StepperMotor {
-    thesis_motors()[0]
+    table_iv::thesis_motors()[0]
 }
 
 /// A move within the limits is followed on the nearest step at every step time: the shaft
@@ -75,7 +75,7 @@ fn a_feasible_cubic_is_tracked_on_the_nearest_step() {
 /// followed within half a step (the step generator's rounding slack).
 #[test]
 fn a_trapezoid_at_the_limits_is_followed() {
-    let motor = StepperMotor::table_iv()
+    let motor = table_iv::motor()
         .with_gear_ratio(10.0)
         .expect("gear")
         .with_max_acceleration(2000.0)
@@ -99,7 +99,7 @@ fn a_trapezoid_at_the_limits_is_followed() {
 /// faster than the acceleration limit allows (plus one step of quantisation per window).
 #[test]
 fn beyond_the_acceleration_limit_the_motor_lags_and_says_so() {
-    let motor = thesis_motors()[1]; // joint 2: 0.162 rad/s²
+    let motor = table_iv::thesis_motors()[1]; // joint 2: 0.162 rad/s²
     let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.0, 0.0).expect("cubic"); // 3 rad/s²
     let settings = TrackingSettings {
         settle_time: 3.0,
@@ -145,7 +145,7 @@ fn beyond_the_acceleration_limit_the_motor_lags_and_says_so() {
 #[test]
 fn beyond_the_top_speed_the_rate_limit_binds() {
     // A motor with ample acceleration, so that speed is what binds: 1e6 rad/s² at the shaft.
-    let motor = StepperMotor::table_iv()
+    let motor = table_iv::motor()
         .with_max_acceleration(1e6)
         .expect("acceleration");
     // 2π·50 = 314 rad/s top; this cubic peaks at 1.5·100/0.2 = 750 rad/s.
@@ -216,7 +216,7 @@ fn a_lagging_motor_catches_up_without_overshoot() {
 /// still on the nearest step at every step time.
 #[test]
 fn a_one_millisecond_loop_issues_several_pulses_per_step_time() {
-    let motor = StepperMotor::table_iv()
+    let motor = table_iv::motor()
         .with_max_acceleration(1e5)
         .expect("acceleration");
     // Up to 20 pulses per 1 ms; this move peaks at 1.5·20/1 = 30 rad/s, 1910 steps/s.
@@ -241,7 +241,7 @@ fn a_one_millisecond_loop_issues_several_pulses_per_step_time() {
 /// joint that starts later issues no pulse before its start.
 #[test]
 fn joints_of_different_spans_and_kinds_share_the_step_times() {
-    let [m1, m2, ..] = thesis_motors();
+    let [m1, m2, ..] = table_iv::thesis_motors();
     let early = Polynomial::cubic(0.0, 1.0, 0.0, 0.02, 0.0, 0.0).expect("cubic");
     let late = Polynomial::quintic(0.5, 2.0, 0.1, 0.12, 0.0, 0.0, 0.0, 0.0).expect("quintic");
     let profiles: [&dyn Profile; 2] = [&early, &late];
@@ -323,13 +323,9 @@ fn bad_motors_are_refused_with_the_value() {
     }
     let e = StepperMotor::new(200, f64::NAN, 1.0, 1.0, 1.0).expect_err("NaN");
     assert!(matches!(e, TrackingError::NonFinite { .. }), "{e}");
-    assert!(
-        StepperMotor::table_iv()
-            .with_gear_ratio(f64::INFINITY)
-            .is_err()
-    );
-    assert!(StepperMotor::table_iv().with_max_acceleration(0.0).is_err());
-    let e = StepperMotor::table_iv()
+    assert!(table_iv::motor().with_gear_ratio(f64::INFINITY).is_err());
+    assert!(table_iv::motor().with_max_acceleration(0.0).is_err());
+    let e = table_iv::motor()
         .with_gear_ratio(-1.0)
         .expect_err("negative");
     assert_eq!(e.to_string(), "gear ratio must be positive, got -1");

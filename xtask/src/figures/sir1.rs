@@ -2,7 +2,7 @@
 //! obstacle (the straight joint path) and the planned path around it.
 
 use knotpath::avoidance::{
-    Adjustment, Obstacle, Plan, Settings, paper, plan_points, pose_clearance,
+    Adjustment, AvoidancePlan, Obstacle, Settings, paper, plan_points, pose_clearance,
 };
 use knotpath::kinematics::Sir1;
 use knotpath::splines::ViaPointTrajectory;
@@ -36,7 +36,7 @@ struct Example {
     /// The paper's figure numbers, without and with.
     figures: [usize; 2],
     /// The plan (holding both paths).
-    plan: Plan,
+    plan: AvoidancePlan,
     /// Where the legends of the joint and the clearance panels go (clear of this example's
     /// curves).
     legends: [SeriesLabelPosition; 2],
@@ -258,7 +258,7 @@ fn figure(arm: &Sir1, obstacle: &Obstacle, example: &Example, planned: bool) -> 
 
 /// The joint angles against time: the path shown, and (for the planned path) the straight
 /// one dashed.
-fn joint_panel(plan: &Plan, planned: bool) -> Panel {
+fn joint_panel(plan: &AvoidancePlan, planned: bool) -> Panel {
     let names = ["θ1", "θ2", "θ3"];
     let curve = |trajectory: &ViaPointTrajectory, j: usize| {
         sample(
@@ -300,7 +300,7 @@ fn joint_panel(plan: &Plan, planned: bool) -> Panel {
 /// The least clearance of the links to the sphere and to the cube (from the library's
 /// `pose_clearance`) against time, with zero marked: the path shown and, for the planned
 /// path, the straight one dashed.
-fn clearance_panel(arm: &Sir1, obstacle: &Obstacle, plan: &Plan, planned: bool) -> Panel {
+fn clearance_panel(arm: &Sir1, obstacle: &Obstacle, plan: &AvoidancePlan, planned: bool) -> Panel {
     let least = |trajectory: &ViaPointTrajectory, cube: bool| {
         sample(
             trajectory.start_time(),

@@ -7,7 +7,7 @@ use knotpath::pipeline::{OutputChecks, Pipeline, SplineChoice};
 use knotpath::profiles::Profile;
 use knotpath::slides::{
     DEG, EXAMPLE_362_HALF_WIDTH, EXAMPLE_363_TOLERANCES, example_358, example_360, example_362,
-    example_363,
+    example_363, example_363_settings,
 };
 use plotters::prelude::SeriesLabelPosition;
 
@@ -171,6 +171,7 @@ fn example_363_figures() -> Result<[Figure; 2]> {
     let (arm, path) = example_363()?;
     // Procedure 1 on the Cartesian stage's knots, as the worked-example suite plans it.
     let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
+        .settings(example_363_settings())
         .spline(SplineChoice::Procedure1)
         .checks(OutputChecks::Report)
         .plan()?;

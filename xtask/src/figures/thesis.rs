@@ -1,9 +1,10 @@
 //! The thesis's figures (seed 001): Figures 8 and 9 (joint 1's spline from Procedures 1 and
 //! 2), the cycloid test path in Cartesian space and the deviation along it.
 
-use knotpath::cartesian::{
-    CartesianPath, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, thesis_arm,
+use knotpath::cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 };
+use knotpath::cartesian::{CartesianPath, ThesisCycloid};
 use knotpath::kinematics::Puma560;
 use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, PipelinePlan, SplineChoice};
 use knotpath::profiles::Profile;
@@ -27,6 +28,7 @@ pub fn figures() -> Result<Vec<Figure>> {
     let plan = |choice| {
         // The thesis's own knots and splines, reported (not refined or graded).
         Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+            .settings(thesis_settings())
             .spline(choice)
             .end_states(EndStates::Rest)
             .checks(OutputChecks::Report)

@@ -29,7 +29,16 @@ pub const END_STATE_AGREEMENT: f64 = 1e-4;
 pub const END_STATE_MAX_SPAN: f64 = 0.01;
 
 /// What each joint's spline does at the ends of the path.
+///
+/// With the `serde` feature: `"rest"`, `"path"` (the job file's spelling) or
+/// `{"given": [{"start": {"velocity": …, "acceleration": …}, "end": {…}}, …]}`, one entry per
+/// joint.
 #[derive(Debug, Clone, PartialEq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum EndStates {
     /// Every joint at rest at both ends (velocity and acceleration zero): the thesis's
     /// practice. Right for a path that starts and ends at rest with zero acceleration; on a
@@ -44,7 +53,61 @@ pub enum EndStates {
     #[default]
     Path,
     /// Given per joint: (start, end).
-    Given(Vec<(EndState, EndState)>),
+    Given(#[cfg_attr(feature = "serde", serde(with = "given_serde"))] Vec<(EndState, EndState)>),
+}
+
+/// The serde form of [`EndStates::Given`]: one `{start, end}` table per joint, each end a
+/// `{velocity, acceleration}` table (knotpath-splines' `EndState` has no serde form of its own).
+#[cfg(feature = "serde")]
+mod given_serde {
+    use knotpath_splines::EndState;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    /// One end state.
+    #[derive(Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct End {
+        velocity: f64,
+        acceleration: f64,
+    }
+
+    /// One joint's two ends.
+    #[derive(Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Joint {
+        start: End,
+        end: End,
+    }
+
+    fn end(state: &EndState) -> End {
+        End {
+            velocity: state.velocity,
+            acceleration: state.acceleration,
+        }
+    }
+
+    fn state(end: End) -> EndState {
+        EndState::new(end.velocity, end.acceleration)
+    }
+
+    pub(super) fn serialize<S: Serializer>(
+        given: &[(EndState, EndState)],
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(given.iter().map(|(start, stop)| Joint {
+            start: end(start),
+            end: end(stop),
+        }))
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(
+        deserializer: D,
+    ) -> Result<Vec<(EndState, EndState)>, D::Error> {
+        Ok(Vec::<Joint>::deserialize(deserializer)?
+            .into_iter()
+            .map(|j| (state(j.start), state(j.end)))
+            .collect())
+    }
 }
 
 /// f′(0) from f(kh), k = 0..4, exact for quartics: (−25, 48, −36, 16, −3) / 12h.

@@ -23,8 +23,8 @@
 //! let x = Polynomial::cubic(0.0, 10.0, 0.41122, -0.028188, 0.0, 0.0)?;
 //! let path = GraphCurve::planar(x, affine(-0.25988, 0.3705), UnitQuaternion::identity())?;
 //! let arm = Planar2R::new(0.25, 0.25)?;
-//! let tolerances = Tolerances { curvature: 1.0, polygon_area: 0.01, angle: 0.01,
-//!                               position: 5e-4, orientation: 1.0 };
+//! // 0.5 mm; the segmentation's knobs are derived from the path (Settings::default()).
+//! let tolerances = Tolerances::new(5e-4, 1.0);
 //! let plan = Pipeline::new(&arm, Elbow::Down, &path, tolerances)
 //!     .spline(SplineChoice::Reference)
 //!     .plan()?;
@@ -77,7 +77,14 @@ pub const PATH_MOTION_SAMPLES: usize = 16;
 pub const MAX_SPLINE_CHECK_SAMPLES: usize = 100_000;
 
 /// Whether the plan must hold what it promises or only report it.
+///
+/// With the `serde` feature: `"enforce"`, `"report"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum OutputChecks {
     /// What is handed to the robot holds the request (the default):
     /// - the **splines** stay within the position and orientation tolerances along the whole
@@ -154,8 +161,9 @@ where
         }
     }
 
-    /// The Cartesian stage's settings (knot search, dense check, caps; `max_knots` and
-    /// `max_bisections` also cap the refinement for the splines' tolerance).
+    /// The Cartesian stage's settings (the segmentation's ε1, E and ε2, derived from the path
+    /// unless given; knot search, dense check, caps; `max_knots` and `max_bisections` also cap
+    /// the refinement for the splines' tolerance).
     #[must_use]
     pub fn settings(mut self, settings: Settings) -> Self {
         self.settings = settings;

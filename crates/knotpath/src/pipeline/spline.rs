@@ -13,7 +13,15 @@ use knotpath_splines::{
 /// own joint acceleration (ratio 1.00–1.15), where Procedure 1 ripples at the knot spacing
 /// (1.8–2.5 times the path's peak acceleration) and Procedure 2 more, often past the arm's
 /// limits.
+///
+/// With the `serde` feature: `"procedure1"`, `"procedure2"`, `"reference"` (the job file's
+/// spelling).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum SplineChoice {
     /// The thesis's Procedure 1 (section 4.1.1): quartics by the local smoothness criterion,
     /// the last two pieces solved for the end state. The thesis's own choice.

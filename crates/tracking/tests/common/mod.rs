@@ -1,11 +1,11 @@
 //! The thesis's joint trajectory, shared by the tests, the bench and the example: the
-//! cycloid's knots (knotpath-cartesian, default settings) and a Procedure 1 spline per joint at
-//! rest at both ends (knotpath-splines), the thesis's practice.
+//! cycloid's knots (knotpath-cartesian, the thesis case's settings) and a Procedure 1 spline
+//! per joint at rest at both ends (knotpath-splines), the thesis's practice.
 
-use knotpath_cartesian::{
-    Approximation, Settings, THESIS_CONFIGURATION, THESIS_TOLERANCES, ThesisCycloid, approximate,
-    thesis_arm,
+use knotpath_cartesian::thesis::{
+    THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 };
+use knotpath_cartesian::{Approximation, ThesisCycloid, approximate};
 use knotpath_splines::{EndState, QuarticSpline};
 
 /// The knots of the thesis's case and the six joint splines through them.
@@ -15,7 +15,7 @@ pub fn thesis_trajectory() -> (Approximation<[f64; 6]>, Vec<QuarticSpline>) {
         THESIS_CONFIGURATION,
         &ThesisCycloid::thesis(),
         &THESIS_TOLERANCES,
-        &Settings::default(),
+        &thesis_settings(),
     )
     .expect("the thesis case plans");
     let times = plan.times();
