@@ -41,7 +41,9 @@ impl Step {
     }
 }
 
-/// The facade's features, each of which must build alone.
+/// The facade's features, each of which must build alone (a test checks the manifest and
+/// [`CI_STEPS`] against this list).
+#[cfg(test)]
 const FACADE_FEATURES: [&str; 8] = [
     "profiles",
     "kinematics",

@@ -14,8 +14,14 @@ fn one_tool_pose_for_every_arm() {
     let arms: Vec<(Box<dyn DynArm>, Vec<f64>)> = vec![
         (Box::new(planar), vec![0.3, -1.1]),
         (Box::new(Sir1::paper()), vec![0.2, 0.5, -0.9]),
-        (Box::new(Puma560Dh::classic()), vec![0.3, 0.9, -2.1, 0.4, 0.7, -0.2]),
-        (Box::new(Puma560::standard()), vec![0.3, 0.9, -2.1, 0.4, 0.7, -0.2]),
+        (
+            Box::new(Puma560Dh::classic()),
+            vec![0.3, 0.9, -2.1, 0.4, 0.7, -0.2],
+        ),
+        (
+            Box::new(Puma560::standard()),
+            vec![0.3, 0.9, -2.1, 0.4, 0.7, -0.2],
+        ),
     ];
     // The 2R by its formula: (l1 c1 + l2 c12, l1 s1 + l2 s12, 0), turned by q1 + q2 about z.
     let (q1, q2) = (0.3_f64, -1.1_f64);

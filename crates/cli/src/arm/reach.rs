@@ -35,8 +35,12 @@ where
 {
     // The segmentation needs the curvature on its grid (a stationary point there, such
     // as the cycloid's cusp at t = 0, leaves it undefined).
-    segment_by_curvature(&*c.path, c.tolerances.curvature, c.settings.divisor)
-        .map_err(|e| FieldError::new("path", e))?;
+    segment_by_curvature(
+        &*c.path,
+        c.settings.segmentation.curvature,
+        c.settings.divisor,
+    )
+    .map_err(|e| FieldError::new("path", e))?;
     reach(
         arm,
         configuration,

@@ -1,6 +1,9 @@
 //! `[tolerances]` and `[spline]` → how a Cartesian path is approximated and checked.
 
-use knotpath::cartesian::{CartesianPath, Settings, THESIS_TOLERANCES, Tolerances};
+use knotpath::cartesian::thesis::{THESIS_SEGMENTATION, THESIS_TOLERANCES};
+use knotpath::cartesian::{
+    CartesianPath, Segmentation, SegmentationTolerances, Settings, Tolerances,
+};
 use knotpath::pipeline::{
     EndStates, MIN_ENFORCED_CHECK_SAMPLES, OutputChecks, SPLINE_CHECK_SAMPLES, SplineChoice,
 };
@@ -81,33 +84,39 @@ pub(super) fn cartesian(
 }
 
 fn tolerances(spec: &ToleranceSpec) -> Result<(Tolerances, Settings), FieldError> {
-    let tolerances = Tolerances {
-        position: resolvable("tolerances.position", "m", spec.position)?,
-        orientation: resolvable(
+    let tolerances = Tolerances::new(
+        resolvable("tolerances.position", "m", spec.position)?,
+        resolvable(
             "tolerances.orientation",
             "rad",
             spec.orientation.unwrap_or(DEFAULT_ORIENTATION_TOLERANCE),
         )?,
+    );
+    let segmentation = SegmentationTolerances {
         curvature: positive(
             "tolerances.curvature",
-            spec.curvature.unwrap_or(THESIS_TOLERANCES.curvature),
+            spec.curvature.unwrap_or(THESIS_SEGMENTATION.curvature),
         )?,
         polygon_area: positive(
             "tolerances.polygon_area",
-            spec.polygon_area.unwrap_or(THESIS_TOLERANCES.polygon_area),
+            spec.polygon_area
+                .unwrap_or(THESIS_SEGMENTATION.polygon_area),
         )?,
         angle: positive(
             "tolerances.angle",
-            spec.angle.unwrap_or(THESIS_TOLERANCES.angle),
+            spec.angle.unwrap_or(THESIS_SEGMENTATION.angle),
         )?,
     };
-    if tolerances.polygon_area >= 1.0 {
+    if segmentation.polygon_area >= 1.0 {
         return Err(FieldError::new(
             "tolerances.polygon_area",
-            format!("must be below 1, got {}", tolerances.polygon_area),
+            format!("must be below 1, got {}", segmentation.polygon_area),
         ));
     }
-    let mut settings = Settings::default();
+    let mut settings = Settings {
+        segmentation: Segmentation::given(segmentation),
+        ..Settings::default()
+    };
     if let Some(max) = spec.max_knots {
         if !(2..=MAX_JOB_KNOTS).contains(&max) {
             return Err(FieldError::new(

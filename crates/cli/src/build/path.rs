@@ -4,10 +4,8 @@
 use knotpath::avoidance::{
     self, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES, Mode, ModeChoice, Obstacle,
 };
-use knotpath::cartesian::{
-    CartesianPath, CornerPath, LinePath, THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_START_TIME,
-    ThesisCycloid,
-};
+use knotpath::cartesian::thesis::{THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_START_TIME};
+use knotpath::cartesian::{CartesianPath, CornerPath, LinePath, ThesisCycloid};
 use knotpath::profiles::Profile;
 use knotpath::splines::ViaPointTrajectory;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};

@@ -1,8 +1,7 @@
 //! The `[tracking]` table → stepper motors and how they track.
 
-use knotpath::tracking::{
-    StepperMotor, TrackingError, TrackingSettings, check_settings, thesis_motors,
-};
+use knotpath::tracking::table_iv::thesis_motors;
+use knotpath::tracking::{StepperMotor, TrackingError, TrackingSettings, check_settings};
 
 use crate::arm::{BuiltArm, Motors};
 use crate::fields::{FieldError, MAX_TIME, duration, positive};
