@@ -7,9 +7,12 @@
 use std::fmt;
 use std::marker::PhantomData;
 
+use knotpath::avoidance::ModeChoice;
 use knotpath::kinematics::{
     Elbow, Puma560Configuration, Puma560DhDimensions, Puma560Dimensions, Sir1Configuration,
 };
+use knotpath::pipeline::{EndStates, SplineChoice};
+use knotpath::tracking::MotorParameters;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
@@ -341,7 +344,7 @@ pub struct AvoidSpec {
     /// Intervals the straight path is sampled in (default 32).
     pub samples: Option<usize>,
     /// "auto" (default), "around" (mode 1) or "over" (mode 0).
-    pub mode: Option<AvoidModeSpec>,
+    pub mode: Option<ModeChoice>,
     /// Clearance the adjusted via points keep from the sphere, m (default 5 % of its
     /// radius); the report gives the clearance certified for the whole trajectory.
     pub margin: Option<f64>,
@@ -390,18 +393,6 @@ pub enum LawKind {
     ViaCubic,
 }
 
-/// Mode of an `avoid` path.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum AvoidModeSpec {
-    /// The paper's step 2 decides.
-    Auto,
-    /// Mode 1: around, by θ1.
-    Around,
-    /// Mode 0: over, by θ2 and θ3.
-    Over,
-}
-
 /// The obstacle: a cube and the sphere around it.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -441,35 +432,13 @@ pub struct ToleranceSpec {
 }
 
 /// The joint splines through a Cartesian path's knots.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SplineSpec {
     /// "reference" (default), "procedure1" or "procedure2".
-    pub method: Option<SplineMethodSpec>,
+    pub method: Option<SplineChoice>,
     /// The joints' end states: "path" (default, the path's own motion) or "rest".
-    pub ends: Option<EndsSpec>,
-}
-
-/// A spline method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SplineMethodSpec {
-    /// The thesis's Procedure 1 (quartics, local smoothness).
-    Procedure1,
-    /// The thesis's Procedure 2 (quartics with pseudo-knots).
-    Procedure2,
-    /// The reference C² quintic spline.
-    Reference,
-}
-
-/// End states of the joint splines.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum EndsSpec {
-    /// The path's own velocity and acceleration, mapped to the joints.
-    Path,
-    /// At rest.
-    Rest,
+    pub ends: Option<EndStates>,
 }
 
 /// Stepper motors tracking the joints.
@@ -479,7 +448,7 @@ pub struct TrackingSpec {
     /// "thesis": the Table IV motor behind each PUMA 560 gear (six joints).
     pub preset: Option<MotorPresetSpec>,
     /// Or one motor per joint.
-    pub motor: Option<Vec<MotorSpec>>,
+    pub motor: Option<Vec<MotorParameters>>,
     /// Time between step times, s (default: the slowest motor's step time).
     pub step_period: Option<f64>,
     /// Time after the end for a lagging motor to catch up, s (default 0).
@@ -492,22 +461,6 @@ pub struct TrackingSpec {
 pub enum MotorPresetSpec {
     /// The thesis's Table IV motors behind the PUMA 560's gears.
     Thesis,
-}
-
-/// One stepper motor, at its shaft.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MotorSpec {
-    /// Steps per motor revolution.
-    pub steps_per_revolution: u32,
-    /// Top shaft speed, rad/s.
-    pub max_speed: f64,
-    /// Largest change of shaft speed, rad/s².
-    pub max_acceleration: f64,
-    /// Fastest pulse train, Hz.
-    pub max_pulse_rate: f64,
-    /// Motor turns per joint turn (default 1).
-    pub gear_ratio: Option<f64>,
 }
 
 /// The exported trajectory.

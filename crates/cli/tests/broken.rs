@@ -834,3 +834,34 @@ fn a_puma_configuration_may_be_the_toolbox_letters() {
         ],
     );
 }
+
+/// `[spline] ends` read as the library's `EndStates`: given end states for every joint plan
+/// like `"rest"` when they are zero, and a count that is not the arm's is refused at the field.
+#[test]
+fn given_end_states_are_one_per_joint() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let rest = format!("{LINE}\n[spline]\nends = \"rest\"\n");
+    let zero = "{ start = { velocity = 0.0, acceleration = 0.0 }, end = { velocity = 0.0, acceleration = 0.0 } }";
+    let given = format!("{LINE}\n[spline]\nends = {{ given = [{zero}, {zero}] }}\n");
+    let mut reports = Vec::new();
+    for (name, job) in [("rest", &rest), ("given", &given)] {
+        std::fs::write(dir.path().join(format!("{name}.toml")), job).expect("job written");
+        let out = format!("{name}-out");
+        let run = knotpath_in(
+            dir.path(),
+            &["plan", &format!("{name}.toml"), "--out", &out],
+        );
+        assert_eq!(run.code, Some(0), "{name}: {}", run.stderr);
+        reports.push(
+            std::fs::read_to_string(dir.path().join(out).join("trajectory.csv")).expect("csv"),
+        );
+    }
+    assert_eq!(reports[0], reports[1]);
+    invalid(
+        &format!("{LINE}\n[spline]\nends = {{ given = [{zero}] }}\n"),
+        &[
+            "invalid field `spline.ends.given`",
+            "1 end states given, the arm has 2 joints",
+        ],
+    );
+}

@@ -10,7 +10,7 @@ use knotpath::pipeline::{
 
 use crate::arm::CartesianRequest;
 use crate::fields::{FieldError, positive, resolvable};
-use crate::job::{EndsSpec, Job, SplineMethodSpec, ToleranceSpec};
+use crate::job::{Job, ToleranceSpec};
 
 /// The most knots a job may allow (`tolerances.max_knots`): a plan near a million knots takes
 /// minutes and gigabytes (815,535 knots: 4 min 26 s, 3.4 GB on two cores; every knot interval
@@ -36,7 +36,7 @@ pub(super) fn cartesian(
         ));
     };
     let (tolerances, settings) = tolerances(spec)?;
-    let spline = job.spline.unwrap_or(crate::job::SplineSpec {
+    let spline = job.spline.clone().unwrap_or(crate::job::SplineSpec {
         method: None,
         ends: None,
     });
@@ -69,15 +69,8 @@ pub(super) fn cartesian(
         path,
         tolerances,
         settings,
-        spline: match spline.method.unwrap_or(SplineMethodSpec::Reference) {
-            SplineMethodSpec::Procedure1 => SplineChoice::Procedure1,
-            SplineMethodSpec::Procedure2 => SplineChoice::Procedure2,
-            SplineMethodSpec::Reference => SplineChoice::Reference,
-        },
-        ends: match spline.ends.unwrap_or(EndsSpec::Path) {
-            EndsSpec::Path => EndStates::Path,
-            EndsSpec::Rest => EndStates::Rest,
-        },
+        spline: spline.method.unwrap_or(SplineChoice::Reference),
+        ends: spline.ends.unwrap_or(EndStates::Path),
         checks,
         check_samples,
     })

@@ -7,6 +7,8 @@ mod cartesian;
 mod path;
 mod tracking;
 
+use knotpath::pipeline::EndStates;
+
 use self::arm::build_arm;
 use self::cartesian::cartesian;
 pub use self::cartesian::{DEFAULT_ORIENTATION_TOLERANCE, MAX_JOB_CHECK_SAMPLES, MAX_JOB_KNOTS};
@@ -80,6 +82,18 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
             Motion::Avoid(build_avoid(spec, job.obstacle.as_ref(), &arm)?)
         }
     };
+    if let Motion::Cartesian(c) = &motion
+        && let EndStates::Given(states) = &c.ends
+        && states.len() != joints
+    {
+        return Err(FieldError::new(
+            "spline.ends.given",
+            format!(
+                "{} end states given, the arm has {joints} joints: one {{ start, end }} per joint",
+                states.len()
+            ),
+        ));
+    }
     if job.obstacle.is_some() && !matches!(motion, Motion::Avoid(_)) {
         return Err(FieldError::new(
             "obstacle",

@@ -2,7 +2,7 @@
 //! with their laws, or a SIR-1 move around an obstacle.
 
 use knotpath::avoidance::{
-    self, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES, Mode, ModeChoice, Obstacle,
+    self, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES, ModeChoice, Obstacle,
 };
 use knotpath::cartesian::thesis::{THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_START_TIME};
 use knotpath::cartesian::{CartesianPath, CornerPath, LinePath, ThesisCycloid};
@@ -16,8 +16,8 @@ use crate::fields::{
     point,
 };
 use crate::job::{
-    AvoidModeSpec, AvoidSpec, CornersSpec, Exactly, JointsSpec, LawKind, LawSpec, LineSpec,
-    ObstacleSpec, PoseSpec, ThesisCycloidSpec,
+    AvoidSpec, CornersSpec, Exactly, JointsSpec, LawKind, LawSpec, LineSpec, ObstacleSpec,
+    PoseSpec, ThesisCycloidSpec,
 };
 use crate::law::{Law, Stops};
 use crate::request::{AvoidRequest, JointsRequest};
@@ -282,11 +282,7 @@ pub(super) fn build_avoid(
         })
         .transpose()?;
     let settings = avoidance::Settings {
-        mode: match spec.mode.unwrap_or(AvoidModeSpec::Auto) {
-            AvoidModeSpec::Auto => ModeChoice::Auto,
-            AvoidModeSpec::Around => ModeChoice::Only(Mode::Around),
-            AvoidModeSpec::Over => ModeChoice::Only(Mode::Over),
-        },
+        mode: spec.mode.unwrap_or(ModeChoice::Auto),
         duration,
         samples,
         margin,

@@ -45,15 +45,9 @@ pub(super) fn build_tracking(
                     positive(&field("max_speed"), m.max_speed)?;
                     positive(&field("max_acceleration"), m.max_acceleration)?;
                     positive(&field("max_pulse_rate"), m.max_pulse_rate)?;
-                    positive(&field("gear_ratio"), m.gear_ratio.unwrap_or(1.0))?;
-                    StepperMotor::new(
-                        m.steps_per_revolution,
-                        m.max_speed,
-                        m.max_acceleration,
-                        m.max_pulse_rate,
-                        m.gear_ratio.unwrap_or(1.0),
-                    )
-                    .map_err(|e| FieldError::new(format!("tracking.motor[{i}]"), e))
+                    positive(&field("gear_ratio"), m.gear_ratio)?;
+                    StepperMotor::from_parameters(*m)
+                        .map_err(|e| FieldError::new(format!("tracking.motor[{i}]"), e))
                 })
                 .collect::<Result<_, _>>()?
         }
