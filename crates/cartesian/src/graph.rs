@@ -35,7 +35,7 @@ pub fn affine(slope: f64, intercept: f64) -> impl Fn(f64) -> [f64; 3] + Clone {
 /// use nalgebra::UnitQuaternion;
 ///
 /// // Example 366: X from 1 to −1 rest to rest in 1 s along Y = 1.5.
-/// let x = Polynomial::cubic(0.0, 1.0, 1.0, -1.0, 0.0, 0.0)?;
+/// let x = Polynomial::rest_to_rest_cubic(0.0, 1.0, 1.0, -1.0)?;
 /// let path = GraphCurve::planar(x, affine(0.0, 1.5), UnitQuaternion::identity())?;
 /// let p = path.position(0.5);
 /// assert!(p.x.abs() < 1e-15 && p.y == 1.5);

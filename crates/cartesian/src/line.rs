@@ -21,7 +21,7 @@ use crate::path::{CartesianPath, PathState};
 ///
 /// let start = Isometry3::translation(0.4, 0.0, 0.3);
 /// let end = Isometry3::translation(0.4, 0.2, 0.3);
-/// let law = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0)?; // rest to rest in 2 s
+/// let law = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 1.0)?; // rest to rest in 2 s
 /// let line = LinePath::new(start, end, law)?;
 /// assert!((line.position(1.0).y - 0.1).abs() < 1e-15);
 /// assert_eq!(line.curvature(0.0)?, 0.0); // defined even where the law is at rest

@@ -31,7 +31,7 @@ struct Leg<L> {
 /// use std::f64::consts::PI;
 ///
 /// // Example 364: a half turn about Z in 10 s, rest to rest: α = 3π/100 t² − π/500 t³.
-/// let alpha = Polynomial::cubic(0.0, 10.0, 0.0, PI, 0.0, 0.0)?;
+/// let alpha = Polynomial::rest_to_rest_cubic(0.0, 10.0, 0.0, PI)?;
 /// let path = RotationalPath::about_axis(
 ///     Point3::origin(),
 ///     UnitQuaternion::identity(),

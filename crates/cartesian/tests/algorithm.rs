@@ -232,7 +232,7 @@ fn line_search_terminates_and_reports_its_cap() {
 #[test]
 fn a_straight_line_is_one_line_segment() {
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
-    let law = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 1.0).expect("valid");
     let path = LinePath::new(
         Isometry3::translation(0.3, 0.1, 0.0),
         Isometry3::translation(0.1, 0.35, 0.0),
@@ -307,7 +307,7 @@ fn line_search_works_from_a_quintic_rest() {
     // A quintic rest-to-rest law has Ẋ = Ẍ = 0 at its start: the tangent comes from the chord
     // just after it, so the angle criterion still runs and cuts the arc.
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
-    let law = Polynomial::quintic(0.0, 1.0, 0.05, 0.35, 0.0, 0.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_quintic(0.0, 1.0, 0.05, 0.35).expect("valid");
     let path = knotpath_cartesian::GraphCurve::planar(law, arc, UnitQuaternion::identity())
         .expect("valid");
     let u = path.tangent(0.0).expect("moves off");

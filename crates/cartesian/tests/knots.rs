@@ -227,7 +227,7 @@ fn thesis_cycloid_knots_against_uniform_sampling() {
 
 /// Example 363 with the X law its stated conditions give (docs/errata.md).
 fn example_363() -> impl CartesianPath {
-    let x = Polynomial::cubic(0.0, 10.0, 0.41122, -2.8188e-2, 0.0, 0.0).expect("valid");
+    let x = Polynomial::rest_to_rest_cubic(0.0, 10.0, 0.41122, -2.8188e-2).expect("valid");
     GraphCurve::planar(x, affine(-0.25988, 0.3705), UnitQuaternion::identity()).expect("valid")
 }
 
@@ -358,7 +358,7 @@ fn midpoint_test_alone_underestimates_and_dense_check_reports_it() {
 fn sir1_and_dh_puma_follow_lines_within_the_bounds() {
     // SIR-1 (a point target): a straight line between two reachable points.
     let sir1 = Sir1::paper();
-    let law = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 1.0).expect("valid");
     let line = LinePath::new(
         Isometry3::translation(2.0, 2.0, 1.5),
         Isometry3::translation(-1.0, 3.0, 0.5),
@@ -455,7 +455,7 @@ fn corner_path_needs_far_fewer_knots_than_uniform_sampling() {
 #[test]
 fn errors_along_a_path_name_their_time() {
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
-    let law = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0).expect("valid");
     // Out of reach from t = 0.5 on: reach 0.5, the line runs from 0.3 to 0.7 from the base.
     let out = LinePath::new(
         Isometry3::translation(0.3, 0.0, 0.0),

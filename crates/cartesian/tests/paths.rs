@@ -130,7 +130,7 @@ fn corner_path_rejects_bad_input() {
 #[test]
 fn graph_curve_curvature_of_a_parabola() {
     // Y = X² at X = 1: κ = 2 / (1 + 4)^{3/2}, whatever the time law.
-    let x = Polynomial::cubic(0.0, 2.0, 0.0, 2.0, 0.0, 0.0).expect("valid");
+    let x = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 2.0).expect("valid");
     let path = GraphCurve::planar(
         x,
         |x: f64| [x * x, 2.0 * x, 2.0],
@@ -264,7 +264,7 @@ fn line_path_between_two_poses() {
     );
     // A law in metres along the line (any profile works; it is normalised).
     let length = (end.translation.vector - start.translation.vector).norm();
-    let law = Polynomial::quintic(1.0, 3.0, 0.0, length, 0.0, 0.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_quintic(1.0, 3.0, 0.0, length).expect("valid");
     let line = LinePath::new(start, end, law).expect("valid");
     assert!((line.pose(1.0).translation.vector - start.translation.vector).norm() < 1e-16);
     assert!((line.pose(3.0).translation.vector - end.translation.vector).norm() < 1e-15);
@@ -283,7 +283,7 @@ fn line_path_between_two_poses() {
     for t in [1.3, 2.0, 2.9] {
         assert_derivatives(&line, t, 1e-8);
     }
-    let stuck = Polynomial::cubic(0.0, 1.0, 2.0, 2.0, 0.0, 0.0).expect("valid");
+    let stuck = Polynomial::rest_to_rest_cubic(0.0, 1.0, 2.0, 2.0).expect("valid");
     assert!(matches!(
         LinePath::new(start, end, stuck),
         Err(CartesianError::StationaryLaw { value }) if value == 2.0
@@ -297,8 +297,8 @@ fn rotation_through_control_orientations() {
     let r1 = UnitQuaternion::from_euler_angles(0.5, 0.0, 0.0);
     let rf = UnitQuaternion::from_euler_angles(0.5, 0.7, -0.2);
     let laws = vec![
-        Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0).expect("valid"),
-        Polynomial::cubic(1.0, 3.0, 0.0, 1.0, 0.0, 0.0).expect("valid"),
+        Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0).expect("valid"),
+        Polynomial::rest_to_rest_cubic(1.0, 3.0, 0.0, 1.0).expect("valid"),
     ];
     let path = RotationalPath::through(Point3::origin(), &[r0, r1, rf], laws).expect("valid");
     assert!(path.orientation(0.0).angle_to(&r0) < 1e-15);
@@ -312,14 +312,14 @@ fn rotation_through_control_orientations() {
     assert!((a.into_inner() - axis.into_inner()).norm() < 1e-12);
     close(phi, angle / 2.0, 1e-14);
     let gap = vec![
-        Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0).expect("valid"),
-        Polynomial::cubic(1.5, 3.0, 0.0, 1.0, 0.0, 0.0).expect("valid"),
+        Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0).expect("valid"),
+        Polynomial::rest_to_rest_cubic(1.5, 3.0, 0.0, 1.0).expect("valid"),
     ];
     assert!(matches!(
         RotationalPath::through(Point3::origin(), &[r0, r1, rf], gap),
         Err(CartesianError::OutOfRange { value, .. }) if value == 1.5
     ));
-    let one = vec![Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0).expect("valid")];
+    let one = vec![Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0).expect("valid")];
     assert!(matches!(
         RotationalPath::through(Point3::origin(), &[r0, r1, rf], one),
         Err(CartesianError::LengthMismatch {
@@ -332,10 +332,10 @@ fn rotation_through_control_orientations() {
 
 #[test]
 fn with_orientation_combines_a_position_and_a_rotation() {
-    let x = Polynomial::cubic(0.0, 2.0, 0.3, 0.1, 0.0, 0.0).expect("valid");
+    let x = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.3, 0.1).expect("valid");
     let position =
         GraphCurve::planar(x, affine(0.5, 0.2), UnitQuaternion::identity()).expect("valid");
-    let alpha = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0).expect("valid");
+    let alpha = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 1.0).expect("valid");
     let turn = RotationalPath::about_axis(
         Point3::origin(),
         UnitQuaternion::identity(),

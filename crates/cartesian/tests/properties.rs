@@ -183,7 +183,7 @@ proptest! {
             Translation3::from(start.translation.vector + Vector3::from(dp)),
             start.rotation * UnitQuaternion::from_euler_angles(dr[0], dr[1], dr[2]),
         );
-        let law = Polynomial::quintic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0).expect("valid");
+        let law = Polynomial::rest_to_rest_quintic(0.0, 1.0, 0.0, 1.0).expect("valid");
         let line = LinePath::new(start, end, law).expect("valid");
         let tolerances = Tolerances {
             curvature: 1.0,

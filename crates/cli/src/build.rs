@@ -18,7 +18,7 @@ use knotpath::kinematics::{
 use knotpath::pipeline::{
     EndStates, MIN_ENFORCED_CHECK_SAMPLES, OutputChecks, SPLINE_CHECK_SAMPLES, SplineChoice,
 };
-use knotpath::profiles::Profile;
+use knotpath::profiles::{ProfileError, SampleGrid, Sequence, Trajectory};
 use knotpath::splines::ViaPointTrajectory;
 use knotpath::tracking::{
     StepperMotor, TrackingError, TrackingSettings, check_settings, thesis_motors,
@@ -31,7 +31,7 @@ use crate::job::{
     PumaConfigurationSpec, ShoulderSpec, SplineMethodSpec, ThesisCycloidSpec, ToleranceSpec,
     TrackingSpec, WristSpec,
 };
-use crate::law::{Law, Stops};
+use crate::law::rest_to_rest;
 
 /// The output rate when a job names none, Hz.
 pub const DEFAULT_RATE: f64 = 100.0;
@@ -224,7 +224,7 @@ pub struct JointsRequest {
     /// The law joining them.
     pub law: LawKind,
     /// One profile per joint.
-    pub profiles: Vec<Box<dyn Profile>>,
+    pub profiles: Trajectory,
 }
 
 /// A SIR-1 move around an obstacle.
@@ -355,7 +355,9 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
         }
         None => DEFAULT_RATE,
     };
-    let samples = crate::export::sample_count(t0, tf, rate);
+    let samples = SampleGrid::new(t0, tf, rate)
+        .map_err(|e| FieldError::new("output.rate", e))?
+        .count();
     if samples > MAX_SAMPLES {
         return Err(FieldError::new(
             "output.rate",
@@ -864,7 +866,7 @@ fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
         law.start_time.unwrap_or(0.0),
     )?;
     let blend = blend(field, law)?;
-    let profile = Law::rest_to_rest(law.kind, (t0, t0 + duration), (0.0, 1.0), blend)
+    let profile = rest_to_rest(law.kind, (t0, t0 + duration), (0.0, 1.0), blend)
         .map_err(|e| FieldError::new(field, e))?
         .ok_or_else(|| {
             FieldError::new(
@@ -1146,30 +1148,31 @@ fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRequest, Fiel
         }
         check_limits(arm, waypoint).map_err(|e| FieldError::new(field, e))?;
     }
-    let profiles: Vec<Box<dyn Profile>> = if law.kind == LawKind::ViaCubic {
+    let profiles = if law.kind == LawKind::ViaCubic {
         let trajectory = ViaPointTrajectory::with_heuristic(&spec.times, &spec.waypoints)
             .map_err(|e| FieldError::new("path", e))?;
-        trajectory
-            .joints()
-            .iter()
-            .map(|s| Box::new(s.clone()) as Box<dyn Profile>)
-            .collect()
+        trajectory.into_trajectory().into_boxed()
     } else {
-        let mut profiles: Vec<Box<dyn Profile>> = Vec::with_capacity(joints);
+        let mut profiles: Vec<Box<dyn knotpath::profiles::Profile + Send + Sync>> =
+            Vec::with_capacity(joints);
         for j in 0..joints {
             let mut segments = Vec::with_capacity(spec.times.len() - 1);
             for (i, w) in spec.times.windows(2).enumerate() {
                 let q = (spec.waypoints[i][j], spec.waypoints[i + 1][j]);
-                let segment = Law::rest_to_rest(law.kind, (w[0], w[1]), q, blend)
+                let segment = rest_to_rest(law.kind, (w[0], w[1]), q, blend)
                     .map_err(|e| FieldError::new("path.law", e))?
                     .ok_or_else(|| FieldError::new("path.law.kind", "not a rest-to-rest law"))?;
                 segments.push(segment);
             }
-            let stops = Stops::new(segments)
-                .ok_or_else(|| FieldError::new("path.times", "needs at least 2 times"))?;
+            let stops = Sequence::new(segments).map_err(|e| match e {
+                ProfileError::TooFew { .. } => {
+                    FieldError::new("path.times", "needs at least 2 times")
+                }
+                e => FieldError::new("path.times", e),
+            })?;
             profiles.push(Box::new(stops));
         }
-        profiles
+        Trajectory::new(profiles).map_err(|e| FieldError::new("path.waypoints", e))?
     };
     Ok(JointsRequest {
         times: spec.times.clone(),

@@ -13,7 +13,7 @@ use knotpath::kinematics::JointLimits;
 
 use crate::export::{
     KNOTS_CSV, REPORT_TXT, SampleSummary, Staging, StreamError, TRAJECTORY_CSV, TRAJECTORY_JSON,
-    Trajectory, sample_count, stream_trajectory, write_knots,
+    Trajectory, stream_trajectory, write_knots,
 };
 use crate::load::parse_job;
 use crate::plan::{PlanError, PlanFailure, Planned, check_reach, plan};
@@ -295,7 +295,19 @@ fn render<W: std::io::Write>(
             source,
         }
     };
-    let (start, end) = job.planned.interval();
+    // The rate and the interval were checked when the job was built.
+    let grid = job
+        .planned
+        .profiles
+        .sample_grid(job.rate)
+        .map_err(|e| CliError::Plan {
+            path: path.to_path_buf(),
+            source: PlanFailure {
+                stage: "sampling",
+                field: Some("output.rate"),
+                message: e.to_string(),
+            },
+        })?;
     let trajectory = Trajectory {
         names: &job.names,
         profiles: &job.planned.profiles,
@@ -303,11 +315,9 @@ fn render<W: std::io::Write>(
         velocity_limits: &job.velocity_limits,
         acceleration_limits: &job.acceleration_limits,
         path_check: job.planned.path_check.as_ref(),
-        start,
-        end,
-        rate: job.rate,
+        grid,
     };
-    let count = sample_count(start, end, job.rate);
+    let count = grid.count();
     let (mut csv, mut json) = (
         open(TRAJECTORY_CSV).map_err(write)?,
         open(TRAJECTORY_JSON).map_err(write)?,

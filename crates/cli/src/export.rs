@@ -7,7 +7,7 @@ use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use knotpath::kinematics::JointLimits;
-use knotpath::profiles::{Profile, State};
+use knotpath::profiles::{Profile, SampleGrid, State};
 use serde::Serialize;
 
 use crate::plan::{KnotRow, PathCheck};
@@ -20,45 +20,6 @@ pub const TRAJECTORY_JSON: &str = "trajectory.json";
 pub const KNOTS_CSV: &str = "knots.csv";
 /// The report, as printed.
 pub const REPORT_TXT: &str = "report.txt";
-
-/// How many instants [`instant`] numbers over [`t0`, `tf`] at `rate`: t0 + k/rate while it
-/// falls before tf by more than a millionth of a period and more than 2 ns, then tf itself;
-/// always the start and the end when tf > t0. Saturates at `usize::MAX` for an absurd span.
-#[must_use]
-pub fn sample_count(t0: f64, tf: f64, rate: f64) -> usize {
-    let span = (tf - t0) * rate;
-    if !span.is_finite() || span < 0.0 {
-        return usize::MAX;
-    }
-    if span == 0.0 {
-        return 1;
-    }
-    let whole = span.floor();
-    if whole >= 1e15 {
-        return usize::MAX;
-    }
-    // Truncation is exact: 0 ≤ whole < 1e15 < 2^53.
-    let steps = whole as usize;
-    // The last regular instant is taken as tf when it falls within a millionth of a period
-    // or within 2 ns of it (so that the nanosecond times stay distinct).
-    let rest = span - whole;
-    let regular = if rest <= 1e-6 || rest / rate < 2e-9 {
-        steps
-    } else {
-        steps + 1
-    };
-    regular.max(1) + 1
-}
-
-/// Instant `k` of [`sample_count`]`(t0, tf, rate)` = `count`: t0 + k/rate, the last one tf.
-#[must_use]
-pub fn instant(t0: f64, tf: f64, rate: f64, k: usize, count: usize) -> f64 {
-    if k + 1 >= count {
-        tf
-    } else {
-        t0 + k as f64 / rate
-    }
-}
 
 /// A ROS 2 `builtin_interfaces/Duration`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -114,7 +75,7 @@ pub struct Trajectory<'a> {
     /// The joints' names.
     pub names: &'a [String],
     /// One profile per joint.
-    pub profiles: &'a [Box<dyn Profile>],
+    pub profiles: &'a knotpath::profiles::Trajectory,
     /// The arm's joint limits, one per joint.
     pub limits: &'a [JointLimits],
     /// The arm's velocity limits, rad/s, one per joint (infinite: none).
@@ -124,12 +85,8 @@ pub struct Trajectory<'a> {
     /// For a Cartesian path with enforced tolerances: every sample's forward kinematics
     /// against the path.
     pub path_check: Option<&'a PathCheck>,
-    /// The first instant, s.
-    pub start: f64,
-    /// The last instant, s.
-    pub end: f64,
-    /// Samples per second.
-    pub rate: f64,
+    /// The instants sampled: from the first to the last at the output rate.
+    pub grid: SampleGrid,
 }
 
 /// One joint over the samples.
@@ -310,7 +267,8 @@ pub fn stream_trajectory(
         source,
     };
     let joints = trajectory.profiles.len();
-    let count = sample_count(trajectory.start, trajectory.end, trajectory.rate);
+    let grid = &trajectory.grid;
+    let count = grid.count();
     // Each row and point is formatted into a reused buffer (which cannot fail), then written.
     let mut row = String::from("time");
     for name in trajectory.names {
@@ -341,8 +299,7 @@ pub fn stream_trajectory(
     ];
     let (mut positions, mut velocities, mut accelerations) =
         (vec![0.0; joints], vec![0.0; joints], vec![0.0; joints]);
-    for k in 0..count {
-        let t = instant(trajectory.start, trajectory.end, trajectory.rate, k, count);
+    for (k, t) in grid.instants().enumerate() {
         row.clear();
         let _ = write!(row, "{t}");
         for (j, profile) in trajectory.profiles.iter().enumerate() {
@@ -414,7 +371,7 @@ pub fn stream_trajectory(
             velocities: &velocities,
             accelerations: &accelerations,
             effort: &[],
-            time_from_start: Duration::from_seconds(t - trajectory.start),
+            time_from_start: Duration::from_seconds(t - grid.start()),
         };
         serde_json::to_writer(&mut point, &sample).map_err(|e| to_json(e.into()))?;
         json.write_all(&point).map_err(to_json)?;
@@ -423,7 +380,7 @@ pub fn stream_trajectory(
     json.write_all(b"\n  ]\n}\n").map_err(to_json)?;
     Ok(SampleSummary {
         samples: count,
-        span: (trajectory.start, trajectory.end),
+        span: (grid.start(), grid.end()),
         joints: ranges,
     })
 }
@@ -766,29 +723,6 @@ fn clear_stale(dir: &Path, ours: impl Fn(&str) -> bool, set_aside: bool) {
 mod tests {
     use super::*;
 
-    fn all(t0: f64, tf: f64, rate: f64) -> Vec<f64> {
-        let n = sample_count(t0, tf, rate);
-        (0..n).map(|k| instant(t0, tf, rate, k, n)).collect()
-    }
-
-    #[test]
-    fn instants_keep_both_ends() {
-        assert_eq!(all(0.0, 1.0, 4.0), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
-        assert_eq!(all(0.0, 0.9, 4.0), vec![0.0, 0.25, 0.5, 0.75, 0.9]);
-        // 0.99 × 100 is 98.99999999999999 in f64: the last regular instant is the end.
-        let t = all(0.01, 1.0, 100.0);
-        assert_eq!(t.len(), 100);
-        assert_eq!((t[0], t[99]), (0.01, 1.0));
-        // A rate too slow for the span still gives the start and the end.
-        assert_eq!(all(0.0, 1.0, 1e-3), vec![0.0, 1.0]);
-        assert_eq!(sample_count(0.0, 1e9, f64::INFINITY), usize::MAX);
-        // 1 MHz over 10.000001 µs: the regular instant at 10 µs is 1 ps before the end, so
-        // it is the end.
-        let t = all(0.0, 1.0000001e-5, 1e6);
-        assert_eq!(t.len(), 11);
-        assert_eq!(t[10], 1.0000001e-5);
-    }
-
     #[test]
     fn durations_split_seconds_and_nanoseconds() {
         assert_eq!(
@@ -937,11 +871,11 @@ mod tests {
         let arm = Planar2R::new(0.25, 0.25).unwrap();
         // The tip at joints (q1, q2) = (θ(t), 1.2): a circle arc of radius r around the base.
         let r = (2.0 * 0.0625 * (1.0 + 1.2f64.cos())).sqrt();
-        let theta = Polynomial::cubic(0.0, 1.0, 0.0, 0.2, 0.0, 0.0).unwrap();
-        let q1: Box<dyn Profile> = Box::new(theta);
-        let q2: Box<dyn Profile> =
-            Box::new(Polynomial::cubic(0.0, 1.0, 1.2, 1.2, 0.0, 0.0).unwrap());
-        let profiles = [q1, q2];
+        let theta = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.2).unwrap();
+        let q1: Box<dyn Profile + Send + Sync> = Box::new(theta);
+        let q2: Box<dyn Profile + Send + Sync> =
+            Box::new(Polynomial::rest_to_rest_cubic(0.0, 1.0, 1.2, 1.2).unwrap());
+        let profiles = knotpath::profiles::Trajectory::new(vec![q1, q2]).unwrap();
         // The arc's chord, at the same law: the arc leaves it by its sagitta r (1 − cos 0.1)
         // in the middle (and by less than 2 % of that more anywhere else).
         let tip = |q: f64| {
@@ -968,9 +902,7 @@ mod tests {
                 velocity_limits: &[velocity, f64::INFINITY],
                 acceleration_limits: &[],
                 path_check: Some(&check),
-                start: 0.0,
-                end: 1.0,
-                rate: 100.0,
+                grid: SampleGrid::new(0.0, 1.0, 100.0).unwrap(),
             };
             stream_trajectory(&trajectory, &mut io::sink(), &mut io::sink(), || {})
         };

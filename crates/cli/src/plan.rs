@@ -10,7 +10,7 @@ use knotpath::cartesian::{
 };
 use knotpath::kinematics::{Arm, Planar2R, exceeds};
 use knotpath::pipeline::{OutputChecks, Pipeline, PipelineError};
-use knotpath::profiles::Profile;
+use knotpath::profiles::{Profile, Trajectory};
 use knotpath::tracking::{StepperMotor, TrackingSettings, track};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
@@ -77,7 +77,7 @@ impl PathCheck {
 /// A planned job.
 pub struct Planned {
     /// One profile per joint: position, velocity and acceleration at any time.
-    pub profiles: Vec<Box<dyn Profile>>,
+    pub profiles: Trajectory,
     /// For a Cartesian path whose tolerances are enforced, the check of every exported
     /// sample against it.
     pub path_check: Option<PathCheck>,
@@ -91,17 +91,7 @@ impl Planned {
     /// The trajectory's interval: the earliest start and the latest end of the joints.
     #[must_use]
     pub fn interval(&self) -> (f64, f64) {
-        let start = self
-            .profiles
-            .iter()
-            .map(|p| p.start_time())
-            .fold(f64::INFINITY, f64::min);
-        let end = self
-            .profiles
-            .iter()
-            .map(|p| p.end_time())
-            .fold(f64::NEG_INFINITY, f64::max);
-        (start, end)
+        (self.profiles.start_time(), self.profiles.end_time())
     }
 }
 
@@ -231,19 +221,12 @@ pub fn check_reach(request: &Request) -> Result<(), FieldError> {
 
 /// The laws of joint waypoints against the arm's velocity and acceleration limits, at the
 /// instants the export will sample.
-fn law_rates(arm: &BuiltArm, profiles: &[Box<dyn Profile>], rate: f64) -> Result<(), FieldError> {
+fn law_rates(arm: &BuiltArm, profiles: &Trajectory, rate: f64) -> Result<(), FieldError> {
     let (velocity, acceleration) = (arm.velocity_limits(), arm.acceleration_limits());
-    let start = profiles
-        .iter()
-        .map(|p| p.start_time())
-        .fold(f64::INFINITY, f64::min);
-    let end = profiles
-        .iter()
-        .map(|p| p.end_time())
-        .fold(f64::NEG_INFINITY, f64::max);
-    let count = crate::export::sample_count(start, end, rate);
-    for k in 0..count {
-        let t = crate::export::instant(start, end, rate, k, count);
+    let grid = profiles
+        .sample_grid(rate)
+        .map_err(|e| FieldError::new("output.rate", e))?;
+    for t in grid.instants() {
         for (j, p) in profiles.iter().enumerate() {
             let s = p.state(t);
             for (name, value, limit) in [
@@ -563,11 +546,7 @@ where
         },
     });
     Ok(Planned {
-        profiles: plan
-            .splines
-            .into_iter()
-            .map(|s| Box::new(s) as Box<dyn Profile>)
-            .collect(),
+        profiles: plan.splines.into_boxed(),
         path_check,
         knots,
         report,
@@ -701,12 +680,7 @@ fn plan_avoid(
         straight.time
     );
     let _ = writeln!(report, "planned path: {}", plan.verification);
-    let profiles: Vec<Box<dyn Profile>> = plan
-        .trajectory
-        .joints()
-        .iter()
-        .map(|s| Box::new(s.clone()) as Box<dyn Profile>)
-        .collect();
+    let profiles = plan.trajectory.trajectory().clone().into_boxed();
     track_into(&mut report, &profiles, tracking)?;
     Ok(Planned {
         profiles,
@@ -732,13 +706,13 @@ fn sir1_configuration(c: knotpath::kinematics::Sir1Configuration) -> String {
 /// Tracks `profiles` with the motors, if any, and adds one line per joint to the report.
 fn track_into(
     report: &mut String,
-    profiles: &[Box<dyn Profile>],
+    profiles: &Trajectory,
     tracking: Option<&(Vec<StepperMotor>, TrackingSettings)>,
 ) -> Result<(), PlanError> {
     let Some((motors, settings)) = tracking else {
         return Ok(());
     };
-    let tracked = track(profiles, motors, settings).map_err(|e| failure("tracking", e))?;
+    let tracked = track(profiles.joints(), motors, settings).map_err(|e| failure("tracking", e))?;
     for (j, joint) in tracked.joints.iter().enumerate() {
         let _ = writeln!(report, "motor {}: {}", j + 1, joint.report);
     }

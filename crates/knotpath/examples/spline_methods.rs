@@ -116,7 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let qb = [0.7, 0.3, -1.9, 0.9, 1.1, 0.4];
     let (a, b) = (puma.forward(&qa), puma.forward(&qb));
     let configuration: Puma560Configuration = puma.configuration(&qa);
-    let quintic = Polynomial::quintic(0.0, 6.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0)?;
+    let quintic = Polynomial::rest_to_rest_quintic(0.0, 6.0, 0.0, 1.0)?;
     let line = LinePath::new(a, b, quintic)?;
     for m in methods {
         row(

@@ -42,7 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             a.time,
             c.acceleration.value.abs(),
             c.jerk.value.abs(),
-            spline.tracking_error().total
+            spline.chord_deviation().total
         );
     }
     Ok(())

@@ -21,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("direct drive", &direct),
         ("behind the PUMA gears", &geared),
     ] {
-        let tracking = track(&plan.splines, motors, &TrackingSettings::default())?;
+        let tracking = track(plan.splines.joints(), motors, &TrackingSettings::default())?;
         println!(
             "{name}: {} step times of {:.0} us",
             tracking.step_times,

@@ -21,7 +21,7 @@ use knotpath_cartesian::{
     CartesianError, CartesianPath, CornerPath, GraphCurve, RotationalPath, Tolerances, affine,
 };
 use knotpath_kinematics::{KinematicsError, Planar2R};
-use knotpath_profiles::{Harmonic, Polynomial, ProfileError};
+use knotpath_profiles::{Endpoint, Harmonic, Polynomial, ProfileError};
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 use thiserror::Error;
 
@@ -72,7 +72,7 @@ pub enum ExampleError {
 /// None for the stated conditions.
 pub fn example_348() -> Result<Polynomial, ExampleError> {
     let (q0, qf) = (10.0 * DEG, 45.0 * DEG);
-    Ok(Polynomial::cubic(0.0, 1.0, q0, qf, 0.0, 0.0)?)
+    Ok(Polynomial::rest_to_rest_cubic(0.0, 1.0, q0, qf)?)
 }
 
 /// Example 349: the cubic θ(0) = 10°, θ′(0) = 12°/s, θ(2) = 45°, θ′(2) = 0.
@@ -81,7 +81,12 @@ pub fn example_348() -> Result<Polynomial, ExampleError> {
 /// None for the stated conditions.
 pub fn example_349() -> Result<Polynomial, ExampleError> {
     let (q0, qf, v0) = (10.0 * DEG, 45.0 * DEG, 12.0 * DEG);
-    Ok(Polynomial::cubic(0.0, 2.0, q0, qf, v0, 0.0)?)
+    Ok(Polynomial::cubic(
+        0.0,
+        2.0,
+        Endpoint::new(q0, v0),
+        Endpoint::rest(qf),
+    )?)
 }
 
 /// Example 352: the rest-to-rest quintic 10° → 45° in 1 s, zero end accelerations.
@@ -90,7 +95,7 @@ pub fn example_349() -> Result<Polynomial, ExampleError> {
 /// None for the stated conditions.
 pub fn example_352() -> Result<Polynomial, ExampleError> {
     let (q0, qf) = (10.0 * DEG, 45.0 * DEG);
-    Ok(Polynomial::quintic(0.0, 1.0, q0, qf, 0.0, 0.0, 0.0, 0.0)?)
+    Ok(Polynomial::rest_to_rest_quintic(0.0, 1.0, q0, qf)?)
 }
 
 /// Example 358 and the plot of slide 13.15: the rest-to-rest harmonic 10° → 45°, t0 = 0,
@@ -137,7 +142,9 @@ pub fn example_362() -> Result<CornerPath, ExampleError> {
 /// # Errors
 /// None for the stated conditions.
 pub fn example_363_law() -> Result<Polynomial, ExampleError> {
-    Ok(Polynomial::cubic(0.0, 10.0, 0.41122, -2.8188e-2, 0.0, 0.0)?)
+    Ok(Polynomial::rest_to_rest_cubic(
+        0.0, 10.0, 0.41122, -2.8188e-2,
+    )?)
 }
 
 /// Example 363: the 2R arm ([`EXAMPLE_363_LENGTHS`]) and its tip path on the line
@@ -160,7 +167,7 @@ pub fn example_363() -> Result<(Planar2R, impl CartesianPath + Clone), ExampleEr
 /// # Errors
 /// None for the stated conditions.
 pub fn example_364_law() -> Result<Polynomial, ExampleError> {
-    Ok(Polynomial::cubic(0.0, 10.0, 0.0, PI, 0.0, 0.0)?)
+    Ok(Polynomial::rest_to_rest_cubic(0.0, 10.0, 0.0, PI)?)
 }
 
 /// Example 364: the rotation from ᴳR₁ = I to ᴳR₂ = diag(−1, −1, 1), a half turn about Z, with
@@ -184,7 +191,7 @@ pub fn example_364() -> Result<RotationalPath<Polynomial>, ExampleError> {
 /// # Errors
 /// None for the stated conditions.
 pub fn example_366_law() -> Result<Polynomial, ExampleError> {
-    Ok(Polynomial::cubic(0.0, 1.0, 1.0, -1.0, 0.0, 0.0)?)
+    Ok(Polynomial::rest_to_rest_cubic(0.0, 1.0, 1.0, -1.0)?)
 }
 
 /// Example 366: the 2R arm ([`EXAMPLE_366_LENGTHS`]) and its tip path along Y = 1.5 m with

@@ -15,7 +15,7 @@ use knotpath::pipeline::{
     EndStates, GRADING_RATIO, OutputChecks, Pipeline, PipelineError, PipelinePlan, Quantity,
     RefinementLimit, SplineChoice,
 };
-use knotpath::profiles::{Polynomial, Profile, Trapezoidal};
+use knotpath::profiles::{Endpoint, Polynomial, Profile, Trapezoidal};
 use knotpath::splines::POSITION_GROWTH_RATIO_THRESHOLD;
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -308,10 +308,8 @@ fn puma_tip(q: &[f64; 6]) -> (Vector3<f64>, Option<Matrix3<f64>>) {
 /// A rest-to-rest law on [0, duration] from 0 to 1: cubic, quintic or trapezoidal.
 fn law(kind: usize, duration: f64) -> Box<dyn Profile> {
     match kind {
-        0 => Box::new(Polynomial::cubic(0.0, duration, 0.0, 1.0, 0.0, 0.0).expect("valid")),
-        1 => Box::new(
-            Polynomial::quintic(0.0, duration, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0).expect("valid"),
-        ),
+        0 => Box::new(Polynomial::rest_to_rest_cubic(0.0, duration, 0.0, 1.0).expect("valid")),
+        1 => Box::new(Polynomial::rest_to_rest_quintic(0.0, duration, 0.0, 1.0).expect("valid")),
         _ => Box::new(
             Trapezoidal::with_blend(0.0, duration, 0.0, 1.0, 0.3 * duration).expect("valid"),
         ),
@@ -349,7 +347,7 @@ proptest! {
     ) {
         let arm = Planar2R::new(0.25, 0.25).expect("valid");
         // From X = 0.3 to −0.1 around the curve through (0.1, 0.3) with slope −0.4.
-        let x = Polynomial::cubic(0.0, duration, 0.3, -0.1, 0.0, 0.0).expect("valid");
+        let x = Polynomial::rest_to_rest_cubic(0.0, duration, 0.3, -0.1).expect("valid");
         let f = move |x: f64| {
             let u = x - 0.1;
             [0.3 - 0.4 * u + c2 * u * u, -0.4 + 2.0 * c2 * u, 2.0 * c2]
@@ -551,7 +549,7 @@ fn a_line_through_the_wrist_singularity_is_refused() {
             middle.rotation,
         )
     };
-    let law = Polynomial::cubic(0.0, 4.0, 0.0, 1.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_cubic(0.0, 4.0, 0.0, 1.0).expect("valid");
     let path = LinePath::new(at(-1.0), at(1.0), law).expect("valid");
     let configuration = arm
         .inverse_all(&at(-1.0))
@@ -580,7 +578,13 @@ fn a_line_through_the_wrist_singularity_is_refused() {
 #[test]
 fn splines_that_leave_the_tolerance_are_refined_until_they_hold_it() {
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
-    let x = Polynomial::cubic(0.0, 2.0, 0.35, 0.0, -0.3, -0.1).expect("valid law");
+    let x = Polynomial::cubic(
+        0.0,
+        2.0,
+        Endpoint::new(0.35, -0.3),
+        Endpoint::new(0.0, -0.1),
+    )
+    .expect("valid law");
     let path = GraphCurve::planar(
         x,
         knotpath::cartesian::affine(0.5, 0.1),

@@ -14,7 +14,7 @@ use knotpath::pipeline::{
     EndStateFailure, EndStates, MAX_SPLINE_CHECK_SAMPLES, OutputChecks, PathEnd, Pipeline,
     PipelineError, SplineChoice,
 };
-use knotpath::profiles::{Polynomial, Profile};
+use knotpath::profiles::{Endpoint, Polynomial, Profile};
 use knotpath::slides::{self, EXAMPLE_363_TOLERANCES};
 use knotpath::splines::EndState;
 use knotpath::tracking::{StepperMotor, TrackingError, TrackingSettings, thesis_motors};
@@ -28,7 +28,13 @@ const L: f64 = 0.25;
 /// A 2R line whose X law leaves and arrives moving: X from 0.35 to 0.0 m in 2 s with end
 /// velocities −0.3 and −0.1 m/s, on Y = 0.5 X + 0.1 (0.445 m and 0.1 m from the base).
 fn moving_line() -> impl CartesianPath {
-    let x = Polynomial::cubic(0.0, 2.0, 0.35, 0.0, -0.3, -0.1).expect("valid law");
+    let x = Polynomial::cubic(
+        0.0,
+        2.0,
+        Endpoint::new(0.35, -0.3),
+        Endpoint::new(0.0, -0.1),
+    )
+    .expect("valid law");
     GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid path")
 }
 
@@ -200,7 +206,7 @@ fn errors_name_the_stage_and_the_value() {
     assert!(e.to_string().contains("-1"), "{e}");
     // A path out of reach: the 2R's reach is 0.5 m.
     let far = GraphCurve::planar(
-        Polynomial::cubic(0.0, 1.0, 0.2, 0.9, 0.0, 0.0).expect("valid"),
+        Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.2, 0.9).expect("valid"),
         affine(0.0, 0.1),
         UnitQuaternion::identity(),
     )
@@ -270,7 +276,7 @@ proptest! {
         let (x0, y0, x1, y1) = (r0 * a0.cos(), r0 * a0.sin(), r1 * a1.cos(), r1 * a1.sin());
         prop_assume!((x1 - x0).abs() > 0.05);
         let slope = (y1 - y0) / (x1 - x0);
-        let x = Polynomial::cubic(0.0, 4.0, x0, x1, 0.0, 0.0).expect("valid");
+        let x = Polynomial::rest_to_rest_cubic(0.0, 4.0, x0, x1).expect("valid");
         let path = GraphCurve::planar(x, affine(slope, y0 - slope * x0), UnitQuaternion::identity())
             .expect("valid");
         let choice = [SplineChoice::Procedure1, SplineChoice::Procedure2, SplineChoice::Reference][method];
@@ -374,11 +380,17 @@ fn an_end_at_a_singularity_is_refused() {
     let (c, s) = (0.5f64.cos(), 0.5f64.sin());
     let arm = Planar2R::new(L, L).expect("valid");
     let radial = |v0: f64, v1: f64| {
-        let law = Polynomial::cubic(0.0, 1.0, 0.3 * c, 0.5 * c, v0 * c, v1 * c).expect("valid");
+        let law = Polynomial::cubic(
+            0.0,
+            1.0,
+            Endpoint::new(0.3 * c, v0 * c),
+            Endpoint::new(0.5 * c, v1 * c),
+        )
+        .expect("valid");
         GraphCurve::planar(law, affine(s / c, 0.0), UnitQuaternion::identity()).expect("valid")
     };
     let slow = {
-        let law = Polynomial::cubic(0.0, 1e3, 0.3 * c, 0.5 * c, 0.0, 0.0).expect("valid");
+        let law = Polynomial::rest_to_rest_cubic(0.0, 1e3, 0.3 * c, 0.5 * c).expect("valid");
         GraphCurve::planar(law, affine(s / c, 0.0), UnitQuaternion::identity()).expect("valid")
     };
     for path in [radial(0.2, 0.1), radial(0.0, 0.0), slow] {
@@ -426,7 +438,13 @@ fn an_end_at_a_singularity_is_refused() {
 fn a_late_start_changes_nothing() {
     let arm = Planar2R::new(L, L).expect("valid");
     let at = |t0: f64| {
-        let x = Polynomial::cubic(t0, t0 + 2.0, 0.35, 0.0, -0.3, -0.1).expect("valid law");
+        let x = Polynomial::cubic(
+            t0,
+            t0 + 2.0,
+            Endpoint::new(0.35, -0.3),
+            Endpoint::new(0.0, -0.1),
+        )
+        .expect("valid law");
         let path = GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity())
             .expect("valid path");
         Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)
@@ -459,10 +477,8 @@ fn a_path_too_short_for_its_time_is_refused() {
         let x = Polynomial::cubic(
             t0,
             t0 + duration,
-            0.35,
-            0.0,
-            -0.6 / duration,
-            -0.2 / duration,
+            Endpoint::new(0.35, -0.6 / duration),
+            Endpoint::new(0.0, -0.2 / duration),
         )
         .expect("valid law");
         GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid")
@@ -510,7 +526,7 @@ fn smooth_rest_ends_plan_at_any_time_scale() {
     let arm = Planar2R::new(L, L).expect("valid");
     for duration in [1e-2, 3e-2, 0.1, 1.0, 1e3] {
         let quintic =
-            Polynomial::quintic(0.0, duration, 0.35, 0.0, 0.0, 0.0, 0.0, 0.0).expect("valid law");
+            Polynomial::rest_to_rest_quintic(0.0, duration, 0.35, 0.0).expect("valid law");
         let path = GraphCurve::planar(quintic, affine(0.5, 0.1), UnitQuaternion::identity())
             .expect("valid");
         let plan = Pipeline::new(&arm, Elbow::Down, &path, EXAMPLE_363_TOLERANCES)

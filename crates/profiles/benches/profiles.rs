@@ -5,7 +5,9 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use knotpath_profiles::{Condition, Harmonic, Limits, Polynomial, Profile, Trapezoidal};
+use knotpath_profiles::{
+    Boundary, Condition, Endpoint, Harmonic, Limits, Polynomial, Profile, Trapezoidal,
+};
 
 fn build(c: &mut Criterion) {
     let mut g = c.benchmark_group("build");
@@ -14,12 +16,8 @@ fn build(c: &mut Criterion) {
             Polynomial::quintic(
                 black_box(0.0),
                 black_box(1.0),
-                black_box(0.1),
-                black_box(0.9),
-                black_box(0.0),
-                black_box(0.2),
-                black_box(0.0),
-                black_box(-0.1),
+                black_box(Boundary::new(0.1, 0.0, 0.0)),
+                black_box(Boundary::new(0.9, 0.2, -0.1)),
             )
         })
     });
@@ -28,12 +26,8 @@ fn build(c: &mut Criterion) {
             Polynomial::quintic(
                 black_box(1000.0),
                 black_box(1001.0),
-                black_box(0.1),
-                black_box(0.9),
-                black_box(0.0),
-                black_box(0.2),
-                black_box(0.0),
-                black_box(-0.1),
+                black_box(Boundary::new(0.1, 0.0, 0.0)),
+                black_box(Boundary::new(0.9, 0.2, -0.1)),
             )
         })
     });
@@ -42,10 +36,8 @@ fn build(c: &mut Criterion) {
             Polynomial::cubic(
                 black_box(0.0),
                 black_box(1.0),
-                black_box(0.1),
-                black_box(0.9),
-                black_box(0.0),
-                black_box(0.2),
+                black_box(Endpoint::new(0.1, 0.0)),
+                black_box(Endpoint::new(0.9, 0.2)),
             )
         })
     });
@@ -72,8 +64,13 @@ fn build(c: &mut Criterion) {
 
 fn evaluate(c: &mut Criterion) {
     let mut g = c.benchmark_group("evaluate");
-    let quintic =
-        Polynomial::quintic(0.0, 1.0, 0.1, 0.9, 0.0, 0.2, 0.0, -0.1).expect("valid quintic");
+    let quintic = Polynomial::quintic(
+        0.0,
+        1.0,
+        Boundary::new(0.1, 0.0, 0.0),
+        Boundary::new(0.9, 0.2, -0.1),
+    )
+    .expect("valid quintic");
     g.bench_function("quintic position+velocity+acceleration", |b| {
         b.iter(|| {
             let s = quintic.state(black_box(0.37));

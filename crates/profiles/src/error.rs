@@ -141,6 +141,17 @@ pub enum ProfileError {
         /// The common end time.
         common_tf: f64,
     },
+
+    /// A segment of a sequence does not start where the segment before it ends.
+    #[error("segments[{index}] starts at {start}, not where segments[{}] ends ({previous_end})", index.saturating_sub(1))]
+    NotConsecutive {
+        /// Index of the segment (at least 1).
+        index: usize,
+        /// Its start time.
+        start: f64,
+        /// The end time of the segment before it.
+        previous_end: f64,
+    },
 }
 
 /// Checks that `value` is finite.

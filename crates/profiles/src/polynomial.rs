@@ -4,7 +4,7 @@
 
 use crate::error::{endpoints, finite, interval};
 use crate::profile::local_time;
-use crate::{Profile, ProfileError, State};
+use crate::{Boundary, Endpoint, Profile, ProfileError, State};
 
 /// Highest degree a [`Polynomial`] holds: 7, which is what the slides' richest condition set
 /// needs (position, velocity, acceleration and jerk at both ends: eight conditions).
@@ -31,7 +31,7 @@ const SLOTS: usize = MAX_DEGREE + 1;
 /// # Example (slides Example 348, rest-to-rest cubic, degrees)
 /// ```
 /// use knotpath_profiles::{Polynomial, Profile};
-/// let q = Polynomial::cubic(0.0, 1.0, 10.0, 45.0, 0.0, 0.0)?;
+/// let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 10.0, 45.0)?;
 /// assert_eq!(q.coefficients(), &[10.0, 0.0, 105.0, -70.0]);
 /// assert!((q.position(0.5) - 27.5).abs() < 1e-12);
 /// # Ok::<(), knotpath_profiles::ProfileError>(())
@@ -52,24 +52,31 @@ pub struct Polynomial {
 }
 
 impl Polynomial {
-    /// The cubic with q(t0) = q0, q(tf) = qf, q'(t0) = v0, q'(tf) = vf (slides section I).
+    /// The cubic from `start` at t0 to `end` at tf: q(t0) = q0, q'(t0) = v0, q(tf) = qf,
+    /// q'(tf) = vf (slides section I). A cubic fixes position and velocity at its ends and
+    /// nothing more, so its ends are [`Endpoint`]s; [`quintic`](Self::quintic) takes
+    /// accelerations too.
     ///
     /// Closed form in τ = t − t0, T = tf − t0, Δ = qf − q0:
     /// q = q0 + v0 τ + (3Δ − (2 v0 + vf) T) τ² / T² + (−2Δ + (v0 + vf) T) τ³ / T³.
     ///
+    /// ```
+    /// use knotpath_profiles::{Endpoint, Polynomial, Profile};
+    /// // Slides Example 349: from 10° moving at 12 °/s to 45° at rest, in 2 s.
+    /// let q = Polynomial::cubic(0.0, 2.0, Endpoint::new(10.0, 12.0), Endpoint::rest(45.0))?;
+    /// assert_eq!(q.coefficients(), &[10.0, 12.0, 14.25, -5.75]);
+    /// assert_eq!(q.velocity(2.0), 0.0);
+    /// # Ok::<(), knotpath_profiles::ProfileError>(())
+    /// ```
+    ///
     /// # Errors
-    /// [`ProfileError::NonFinite`] for a NaN or infinite argument, or when the coefficients
-    /// overflow (a duration of order 1e-100 s), [`ProfileError::EmptyInterval`] when `tf <= t0`.
-    pub fn cubic(
-        t0: f64,
-        tf: f64,
-        q0: f64,
-        qf: f64,
-        v0: f64,
-        vf: f64,
-    ) -> Result<Self, ProfileError> {
+    /// [`ProfileError::NonFinite`] for a NaN or infinite time, position (`q0`, `qf`) or
+    /// velocity (`v0`, `vf`), or when the coefficients overflow (a duration of order
+    /// 1e-100 s), [`ProfileError::EmptyInterval`] when `tf <= t0`.
+    pub fn cubic(t0: f64, tf: f64, start: Endpoint, end: Endpoint) -> Result<Self, ProfileError> {
+        let (q0, qf) = (start.position, end.position);
         let t = endpoints(t0, tf, q0, qf)?;
-        let (v0, vf) = (finite("v0", v0)?, finite("vf", vf)?);
+        let (v0, vf) = (finite("v0", start.velocity)?, finite("vf", end.velocity)?);
         let d = qf - q0;
         let c2 = (3.0 * d - (2.0 * v0 + vf) * t) / (t * t);
         let c3 = (-2.0 * d + (v0 + vf) * t) / (t * t * t);
@@ -77,33 +84,49 @@ impl Polynomial {
         Ok(Self::from_local_unchecked(t0, tf, &[q0, v0, c2, c3]))
     }
 
-    /// The quintic with position, velocity and acceleration given at both ends (slides
-    /// Example 352).
+    /// The cubic from `q0` at t0 to `qf` at tf, at rest at both ends:
+    /// [`cubic`](Self::cubic) with zero end velocities (slides Example 348).
+    ///
+    /// ```
+    /// use knotpath_profiles::Polynomial;
+    /// let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 10.0, 45.0)?;
+    /// assert_eq!(q.coefficients(), &[10.0, 0.0, 105.0, -70.0]);
+    /// # Ok::<(), knotpath_profiles::ProfileError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`cubic`](Self::cubic).
+    pub fn rest_to_rest_cubic(t0: f64, tf: f64, q0: f64, qf: f64) -> Result<Self, ProfileError> {
+        Self::cubic(t0, tf, Endpoint::rest(q0), Endpoint::rest(qf))
+    }
+
+    /// The quintic from `start` at t0 to `end` at tf, position, velocity and acceleration
+    /// given at both ends (slides Example 352).
     ///
     /// Closed form in τ = t − t0, T = tf − t0, Δ = qf − q0: c0 = q0, c1 = v0, c2 = a0/2,
     /// c3 = (20Δ − (8vf + 12v0)T − (3a0 − af)T²) / 2T³,
     /// c4 = (−30Δ + (14vf + 16v0)T + (3a0 − 2af)T²) / 2T⁴,
     /// c5 = (12Δ − 6(vf + v0)T + (af − a0)T²) / 2T⁵.
     ///
+    /// ```
+    /// use knotpath_profiles::{Boundary, Polynomial, Profile};
+    /// let q = Polynomial::quintic(0.0, 2.0, Boundary::new(0.0, 1.0, 0.0), Boundary::rest(1.0))?;
+    /// let (s0, s1) = (q.state(0.0), q.state(2.0));
+    /// assert_eq!((s0.position, s0.velocity, s0.acceleration), (0.0, 1.0, 0.0));
+    /// assert!((s1.position - 1.0).abs() < 1e-15 && s1.velocity.abs() < 1e-15);
+    /// # Ok::<(), knotpath_profiles::ProfileError>(())
+    /// ```
+    ///
     /// # Errors
-    /// As [`cubic`](Self::cubic).
-    #[expect(
-        clippy::too_many_arguments,
-        reason = "the eight boundary values are the quintic's natural parameters, named as in the slides"
-    )]
-    pub fn quintic(
-        t0: f64,
-        tf: f64,
-        q0: f64,
-        qf: f64,
-        v0: f64,
-        vf: f64,
-        a0: f64,
-        af: f64,
-    ) -> Result<Self, ProfileError> {
+    /// As [`cubic`](Self::cubic), and for a NaN or infinite acceleration (`a0`, `af`).
+    pub fn quintic(t0: f64, tf: f64, start: Boundary, end: Boundary) -> Result<Self, ProfileError> {
+        let (q0, qf) = (start.position, end.position);
         let t = endpoints(t0, tf, q0, qf)?;
-        let (v0, vf) = (finite("v0", v0)?, finite("vf", vf)?);
-        let (a0, af) = (finite("a0", a0)?, finite("af", af)?);
+        let (v0, vf) = (finite("v0", start.velocity)?, finite("vf", end.velocity)?);
+        let (a0, af) = (
+            finite("a0", start.acceleration)?,
+            finite("af", end.acceleration)?,
+        );
         let d = qf - q0;
         let t2 = t * t;
         let t3 = t2 * t;
@@ -117,6 +140,23 @@ impl Polynomial {
             tf,
             &[q0, v0, 0.5 * a0, c3, c4, c5],
         ))
+    }
+
+    /// The quintic from `q0` at t0 to `qf` at tf with zero velocity and acceleration at both
+    /// ends: [`quintic`](Self::quintic) between two [`Boundary::rest`]s.
+    ///
+    /// ```
+    /// use knotpath_profiles::Polynomial;
+    /// // Slides Example 352: from 10° to 45° in 1 s.
+    /// let q = Polynomial::rest_to_rest_quintic(0.0, 1.0, 10.0, 45.0)?;
+    /// assert_eq!(q.coefficients(), &[10.0, 0.0, 0.0, 350.0, -525.0, 210.0]);
+    /// # Ok::<(), knotpath_profiles::ProfileError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`cubic`](Self::cubic).
+    pub fn rest_to_rest_quintic(t0: f64, tf: f64, q0: f64, qf: f64) -> Result<Self, ProfileError> {
+        Self::quintic(t0, tf, Boundary::rest(q0), Boundary::rest(qf))
     }
 
     /// The polynomial with the given **absolute-time** coefficients a_0..a_n on [t0, tf].

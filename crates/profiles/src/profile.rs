@@ -26,7 +26,7 @@ pub struct State {
 /// # Example
 /// ```
 /// use knotpath_profiles::{Polynomial, Profile};
-/// let q = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0)?;
+/// let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0)?;
 /// assert_eq!(q.position(0.5), 0.5);
 /// assert_eq!(q.position(7.0), 1.0); // held after tf
 /// # Ok::<(), knotpath_profiles::ProfileError>(())
@@ -76,7 +76,7 @@ pub trait Profile {
     ///
     /// ```
     /// use knotpath_profiles::{Polynomial, Profile};
-    /// let q = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0)?;
+    /// let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0)?;
     /// let mut out = [0.0; 3];
     /// q.sample_positions(&[0.0, 0.5, 1.0], &mut out);
     /// assert_eq!(out, [0.0, 0.5, 1.0]);

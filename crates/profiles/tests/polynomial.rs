@@ -4,7 +4,7 @@ mod common;
 
 use common::close;
 use knotpath_profiles::{
-    CONDITION_LIMIT, Condition, MAX_DEGREE, Polynomial, Profile, ProfileError,
+    Boundary, CONDITION_LIMIT, Condition, Endpoint, MAX_DEGREE, Polynomial, Profile, ProfileError,
 };
 
 /// The slides' general-t0 cubic coefficients (slides 13.03–13.04, rewritten from the garbled
@@ -29,7 +29,7 @@ fn slides_cubic(t0: f64, tf: f64, q0: f64, qf: f64, v0: f64, vf: f64) -> [f64; 4
 #[test]
 fn cubic_absolute_coefficients_match_the_slides_general_formula() {
     let (t0, tf, q0, qf, v0, vf) = (1.5, 4.0, -0.3, 1.2, 0.4, -0.7);
-    let q = Polynomial::cubic(t0, tf, q0, qf, v0, vf).unwrap();
+    let q = Polynomial::cubic(t0, tf, Endpoint::new(q0, v0), Endpoint::new(qf, vf)).unwrap();
     for (a, b) in q
         .coefficients()
         .iter()
@@ -42,7 +42,8 @@ fn cubic_absolute_coefficients_match_the_slides_general_formula() {
 #[test]
 fn closed_forms_agree_with_the_general_solver() {
     let (t0, tf) = (0.3, 2.1);
-    let cubic = Polynomial::cubic(t0, tf, 1.0, -2.0, 0.5, 0.25).unwrap();
+    let cubic =
+        Polynomial::cubic(t0, tf, Endpoint::new(1.0, 0.5), Endpoint::new(-2.0, 0.25)).unwrap();
     let solved = Polynomial::from_conditions(&[
         Condition::position(t0, 1.0),
         Condition::velocity(t0, 0.5),
@@ -58,7 +59,13 @@ fn closed_forms_agree_with_the_general_solver() {
         close(*a, b, 1e-12);
     }
 
-    let quintic = Polynomial::quintic(t0, tf, 1.0, -2.0, 0.5, 0.25, -3.0, 4.0).unwrap();
+    let quintic = Polynomial::quintic(
+        t0,
+        tf,
+        Boundary::new(1.0, 0.5, -3.0),
+        Boundary::new(-2.0, 0.25, 4.0),
+    )
+    .unwrap();
     let solved = Polynomial::from_conditions(&[
         Condition::position(t0, 1.0),
         Condition::velocity(t0, 0.5),
@@ -79,8 +86,9 @@ fn closed_forms_agree_with_the_general_solver() {
 
 #[test]
 fn a_late_start_time_costs_no_accuracy() {
-    let early = Polynomial::quintic(0.0, 1.0, 0.1, 0.9, 0.2, -0.1, 0.5, 0.3).unwrap();
-    let late = Polynomial::quintic(1000.0, 1001.0, 0.1, 0.9, 0.2, -0.1, 0.5, 0.3).unwrap();
+    let (start, end) = (Boundary::new(0.1, 0.2, 0.5), Boundary::new(0.9, -0.1, 0.3));
+    let early = Polynomial::quintic(0.0, 1.0, start, end).unwrap();
+    let late = Polynomial::quintic(1000.0, 1001.0, start, end).unwrap();
     let solved = Polynomial::from_conditions(&[
         Condition::position(1000.0, 0.1),
         Condition::velocity(1000.0, 0.2),
@@ -118,7 +126,7 @@ fn a_late_start_time_costs_no_accuracy() {
 
 #[test]
 fn the_end_state_is_held_outside_the_interval() {
-    let q = Polynomial::cubic(1.0, 2.0, 0.0, 1.0, 0.0, 2.0).unwrap();
+    let q = Polynomial::cubic(1.0, 2.0, Endpoint::rest(0.0), Endpoint::new(1.0, 2.0)).unwrap();
     assert_eq!(q.state(0.0), q.state(1.0));
     assert_eq!(q.state(5.0), q.state(2.0));
     // Ends moving: the held velocity is the end velocity.
@@ -190,19 +198,24 @@ fn the_highest_degree_is_accepted_and_met() {
 #[test]
 fn bad_input_is_an_error_naming_the_value() {
     assert_eq!(
-        Polynomial::cubic(1.0, 1.0, 0.0, 1.0, 0.0, 0.0),
+        Polynomial::rest_to_rest_cubic(1.0, 1.0, 0.0, 1.0),
         Err(ProfileError::EmptyInterval { t0: 1.0, tf: 1.0 })
     );
     assert_eq!(
-        Polynomial::cubic(2.0, 1.0, 0.0, 1.0, 0.0, 0.0),
+        Polynomial::rest_to_rest_cubic(2.0, 1.0, 0.0, 1.0),
         Err(ProfileError::EmptyInterval { t0: 2.0, tf: 1.0 })
     );
     assert!(matches!(
-        Polynomial::quintic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0, f64::NAN, 0.0),
+        Polynomial::quintic(
+            0.0,
+            1.0,
+            Boundary::new(0.0, 0.0, f64::NAN),
+            Boundary::rest(1.0)
+        ),
         Err(ProfileError::NonFinite { name: "a0", .. })
     ));
     assert!(matches!(
-        Polynomial::cubic(0.0, f64::INFINITY, 0.0, 1.0, 0.0, 0.0),
+        Polynomial::rest_to_rest_cubic(0.0, f64::INFINITY, 0.0, 1.0),
         Err(ProfileError::NonFinite { name: "tf", .. })
     ));
     assert_eq!(
@@ -252,10 +265,10 @@ fn bad_input_is_an_error_naming_the_value() {
     ));
     // T³ underflows: an error, not infinite coefficients.
     assert!(matches!(
-        Polynomial::cubic(0.0, 1e-120, 0.0, 1.0, 0.0, 0.0),
+        Polynomial::rest_to_rest_cubic(0.0, 1e-120, 0.0, 1.0),
         Err(ProfileError::NonFinite { .. })
     ));
-    let message = Polynomial::cubic(2.0, 1.0, 0.0, 1.0, 0.0, 0.0)
+    let message = Polynomial::rest_to_rest_cubic(2.0, 1.0, 0.0, 1.0)
         .unwrap_err()
         .to_string();
     assert_eq!(message, "end time tf = 1 must be after start time t0 = 2");

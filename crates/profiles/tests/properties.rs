@@ -4,8 +4,8 @@
 mod common;
 
 use knotpath_profiles::{
-    Chebyshev, Condition, Cycloid, Fourier, Harmonic, Lagrange, Limits, NodeSpacing, Polynomial,
-    Profile, Trapezoidal,
+    Boundary, Chebyshev, Condition, Cycloid, Endpoint, Fourier, Harmonic, Lagrange, Limits,
+    NodeSpacing, Polynomial, Profile, Trapezoidal,
 };
 use proptest::prelude::*;
 
@@ -126,7 +126,7 @@ proptest! {
     ) {
         let [q0, qf, v0, vf, a0, af] = ends;
         let tf = t0 + span;
-        let q = Polynomial::quintic(t0, tf, q0, qf, v0, vf, a0, af).unwrap();
+        let q = Polynomial::quintic(t0, tf, Boundary::new(q0, v0, a0), Boundary::new(qf, vf, af)).unwrap();
         let (s0, s1) = (q.state(t0), q.state(tf));
         for (got, want) in [
             (s0.position, q0), (s0.velocity, v0), (s0.acceleration, a0),
@@ -134,7 +134,7 @@ proptest! {
         ] {
             prop_assert!((got - want).abs() <= CONDITION_TOLERANCE * want.abs().max(1.0));
         }
-        let c = Polynomial::cubic(t0, tf, q0, qf, v0, vf).unwrap();
+        let c = Polynomial::cubic(t0, tf, Endpoint::new(q0, v0), Endpoint::new(qf, vf)).unwrap();
         let (s0, s1) = (c.state(t0), c.state(tf));
         for (got, want) in [(s0.position, q0), (s0.velocity, v0), (s1.position, qf), (s1.velocity, vf)] {
             prop_assert!((got - want).abs() <= CONDITION_TOLERANCE * want.abs().max(1.0));
@@ -148,9 +148,11 @@ proptest! {
         at in 0.01..0.99f64,
     ) {
         let [q0, qf, v0, vf, a0, af] = ends;
-        let q = Polynomial::quintic(t0, t0 + span, q0, qf, v0, vf, a0, af).unwrap();
+        let q = Polynomial::quintic(
+            t0, t0 + span, Boundary::new(q0, v0, a0), Boundary::new(qf, vf, af),
+        ).unwrap();
         check_derivatives(&q, t0 + at * span)?;
-        let c = Polynomial::cubic(t0, t0 + span, q0, qf, v0, vf).unwrap();
+        let c = Polynomial::cubic(t0, t0 + span, Endpoint::new(q0, v0), Endpoint::new(qf, vf)).unwrap();
         check_derivatives(&c, t0 + at * span)?;
     }
 

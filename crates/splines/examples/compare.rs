@@ -111,7 +111,7 @@ fn main() -> Result<(), SplineError> {
             };
             println!(
                 "| {name} | {:.4e} | {acc:.4} | {jerk:.4} | {:.2}{mark} | {:.3e} | {:.3e} |",
-                q.tracking_error().total,
+                q.chord_deviation().total,
                 st.max_ratio,
                 st.position.amplification,
                 st.velocity.amplification
@@ -121,7 +121,7 @@ fn main() -> Result<(), SplineError> {
         let (acc, jerk) = peaks(&reference);
         println!(
             "| quintic reference (least jerk, C⁴) | {:.4e} | {acc:.4} | {jerk:.4} | – | – | – |\n",
-            reference.tracking_error().total
+            reference.chord_deviation().total
         );
     }
     Ok(())

@@ -1,7 +1,8 @@
 //! Cubic segments through via points with known velocities (SIR-1 paper, section 5), for one
-//! joint ([`CubicSpline`]) or several with common knot times ([`ViaPointTrajectory`]).
+//! joint ([`CubicSpline`]) or several with common knot times ([`ViaPointTrajectory`], a
+//! [`Trajectory`] of cubics).
 
-use knotpath_profiles::{Profile, State};
+use knotpath_profiles::{Profile, State, Trajectory};
 
 use crate::error::{SplineError, all_finite, check_knots, finite, same_length};
 use crate::piecewise::{PiecewisePolynomial, piecewise_spline};
@@ -125,7 +126,8 @@ pub fn heuristic_velocities(
     Ok(velocities)
 }
 
-/// Several joints through the same via points at common times: one [`CubicSpline`] per joint.
+/// Several joints through the same via points at common times: one [`CubicSpline`] per joint,
+/// held as a [`Trajectory`] (all joints on one clock, over the knot times).
 ///
 /// A waypoint is the vector of all joints at one knot (for example the inverse kinematics of
 /// a via point), so `waypoints[k][j]` is joint j at `times[k]`.
@@ -138,11 +140,17 @@ pub fn heuristic_velocities(
 /// let mut q = [0.0; 3];
 /// path.positions_into(1.0, &mut q);
 /// assert_eq!(q, [0.4, 1.2, 0.1]);
+/// // The same through the multi-joint trajectory it holds, which checks the buffer's length.
+/// let trajectory = path.trajectory();
+/// assert_eq!((trajectory.start_time(), trajectory.end_time()), (0.0, 2.0));
+/// trajectory.positions_into(0.0, &mut q).expect("three joints");
+/// assert_eq!(q, [0.0, 1.0, 0.5]);
+/// assert!(trajectory.positions_into(0.0, &mut [0.0; 2]).is_err());
 /// # Ok::<(), knotpath_splines::SplineError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ViaPointTrajectory {
-    joints: Vec<CubicSpline>,
+    trajectory: Trajectory<CubicSpline>,
 }
 
 impl ViaPointTrajectory {
@@ -172,7 +180,7 @@ impl ViaPointTrajectory {
             .zip(&rates)
             .map(|(y, v)| CubicSpline::with_velocities(times, y, v))
             .collect::<Result<_, _>>()?;
-        Ok(Self { joints })
+        Self::from_joints(joints)
     }
 
     /// The trajectory at rest at the first and last waypoint, with the interior velocities of
@@ -188,53 +196,81 @@ impl ViaPointTrajectory {
             .iter()
             .map(|y| CubicSpline::with_heuristic(times, y, 0.0, 0.0))
             .collect::<Result<_, _>>()?;
-        Ok(Self { joints })
+        Self::from_joints(joints)
+    }
+
+    /// The joints' splines, which share their knot times, as one trajectory.
+    fn from_joints(joints: Vec<CubicSpline>) -> Result<Self, SplineError> {
+        // The only refusal is no joint at all, which `by_joint` has already ruled out.
+        let trajectory = Trajectory::new(joints).map_err(|_| SplineError::NoJoints)?;
+        Ok(Self { trajectory })
     }
 
     /// Number of joints.
     #[must_use]
     pub fn joint_count(&self) -> usize {
-        self.joints.len()
+        self.trajectory.len()
     }
 
     /// The spline of each joint.
     #[must_use]
     pub fn joints(&self) -> &[CubicSpline] {
-        &self.joints
+        self.trajectory.joints()
+    }
+
+    /// The joints' splines as a multi-joint trajectory, over the knot times.
+    #[must_use]
+    pub fn trajectory(&self) -> &Trajectory<CubicSpline> {
+        &self.trajectory
+    }
+
+    /// The multi-joint trajectory, taken out.
+    #[must_use]
+    pub fn into_trajectory(self) -> Trajectory<CubicSpline> {
+        self.trajectory
     }
 
     /// The common knot times.
     #[must_use]
     pub fn times(&self) -> &[f64] {
-        self.joints
+        self.trajectory
+            .joints()
             .first()
             .map_or(&[], |joint| joint.piecewise.times())
     }
 
-    /// Start time.
+    /// Start time: the first knot time.
     #[must_use]
     pub fn start_time(&self) -> f64 {
-        self.times().first().copied().unwrap_or(0.0)
+        self.trajectory.start_time()
     }
 
-    /// End time.
+    /// End time: the last knot time.
     #[must_use]
     pub fn end_time(&self) -> f64 {
-        self.times().last().copied().unwrap_or(0.0)
+        self.trajectory.end_time()
     }
 
-    /// Writes every joint's position at `t` into `out` (as many entries as both have).
+    /// Writes every joint's position at `t` into `out` (as many entries as both have; see
+    /// [`Trajectory::positions_into`] for the form that checks the length).
     pub fn positions_into(&self, t: f64, out: &mut [f64]) {
-        for (q, joint) in out.iter_mut().zip(&self.joints) {
+        for (q, joint) in out.iter_mut().zip(self.trajectory.joints()) {
             *q = joint.position(t);
         }
     }
 
-    /// Writes every joint's state at `t` into `out` (as many entries as both have).
+    /// Writes every joint's state at `t` into `out` (as many entries as both have; see
+    /// [`Trajectory::state_into`] for the form that checks the length).
     pub fn states_into(&self, t: f64, out: &mut [State]) {
-        for (s, joint) in out.iter_mut().zip(&self.joints) {
+        for (s, joint) in out.iter_mut().zip(self.trajectory.joints()) {
             *s = joint.state(t);
         }
+    }
+}
+
+impl From<ViaPointTrajectory> for Trajectory<CubicSpline> {
+    fn from(path: ViaPointTrajectory) -> Self {
+        path.into_trajectory()
     }
 }
 

@@ -9,14 +9,16 @@
 //!   section 3.5) gives them, with three ways to meet the end conditions:
 //!   [`procedure1`](QuarticSpline::procedure1), [`procedure2`](QuarticSpline::procedure2)
 //!   (the thesis's section 4.1) and Chang's pseudo knots ([`chang`](QuarticSpline::chang)).
-//!   Each reports its [`TrackingError`] against the chords between the knots and its
-//!   [`Stability`]. The forward recursion amplifies an error's effect on the position when an
-//!   interval is more than [`POSITION_GROWTH_RATIO_THRESHOLD`] = (√17 − 1)/2 ≈ 1.56 times the
-//!   one before (the report's flag, [`Stability::flagged`]), and the velocity error itself above
+//!   Each reports its [`ChordDeviation`] from the chords between the knots (the thesis's
+//!   "tracking error") and its [`Stability`]. The forward recursion amplifies an error's
+//!   effect on the position when an interval is more than
+//!   [`POSITION_GROWTH_RATIO_THRESHOLD`] = (√17 − 1)/2 ≈ 1.56 times the one before (the
+//!   report's flag, [`Stability::flagged`]), and the velocity error itself above
 //!   [`VELOCITY_GROWTH_RATIO_THRESHOLD`] = 7/3.
 //! - [`CubicSpline`] and [`ViaPointTrajectory`]: cubic segments through via points with
 //!   given (or [heuristic](heuristic_velocities)) velocities, after the SIR-1 paper's
-//!   section 5, for one joint or several with common times.
+//!   section 5, for one joint or several with common times (a
+//!   [`Trajectory`](knotpath_profiles::Trajectory) of cubics).
 //! - [`QuinticSpline`]: the reference, the clamped least-jerk (C⁴) quintic spline, solved
 //!   globally as a banded system with faer.
 //!
@@ -42,11 +44,12 @@
 //! ] {
 //!     assert!((q.position(0.2) + 3.0).abs() < 1e-12); // interpolates
 //!     assert!((q.velocity(0.4) + 0.1).abs() < 1e-9); // meets the end state
-//!     assert!(q.tracking_error().total >= 0.0);
+//!     assert!(q.chord_deviation().total >= 0.0);
 //! }
 //! # Ok::<(), knotpath_splines::SplineError>(())
 //! ```
 
+mod chord_deviation;
 mod cubic;
 mod end_state;
 mod error;
@@ -55,8 +58,8 @@ mod piecewise;
 mod quartic;
 mod quintic;
 mod stability;
-mod tracking_error;
 
+pub use chord_deviation::ChordDeviation;
 pub use cubic::{CUBIC_MIN_KNOTS, CubicSpline, ViaPointTrajectory, heuristic_velocities};
 pub use end_state::EndState;
 pub use error::SplineError;
@@ -68,4 +71,3 @@ pub use stability::{
     Growth, POSITION_GROWTH_RATIO_THRESHOLD, Stability, VELOCITY_GROWTH_RATIO_THRESHOLD, error_map,
     growth_factor, position_error_map, position_growth_factor,
 };
-pub use tracking_error::TrackingError;

@@ -6,9 +6,9 @@ use faer::sparse::{SparseColMat, Triplet};
 use faer::{Mat, Side};
 
 use crate::EndState;
+use crate::chord_deviation::{ChordDeviation, chord_deviation};
 use crate::error::{SplineError, check_knots};
 use crate::piecewise::{PiecewisePolynomial, piecewise_spline};
-use crate::tracking_error::{TrackingError, tracking_error};
 
 /// The knots the quintic reference needs at least: one segment.
 pub const QUINTIC_MIN_KNOTS: usize = 2;
@@ -91,11 +91,11 @@ impl QuinticSpline {
         })
     }
 
-    /// The tracking error against the chords between the knots (as for the quartics; every
+    /// The deviation ∫ (Q − L)² from the chords between the knots (as for the quartics; every
     /// breakpoint is a knot), computed on each call.
     #[must_use]
-    pub fn tracking_error(&self) -> TrackingError {
-        tracking_error(&self.piecewise, self.piecewise.times(), &self.values)
+    pub fn chord_deviation(&self) -> ChordDeviation {
+        chord_deviation(&self.piecewise, self.piecewise.times(), &self.values)
     }
 }
 

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use knotpath_profiles::{Polynomial, Profile};
+use knotpath_profiles::{Endpoint, Polynomial, Profile};
 use knotpath_splines::{CubicSpline, SplineError, ViaPointTrajectory, heuristic_velocities};
 
 const T: [f64; 5] = [0.0, 0.7, 1.5, 2.1, 3.0];
@@ -16,7 +16,8 @@ const V: [f64; 5] = [0.0, 0.3, -0.5, 0.8, 0.1];
 fn every_segment_is_the_papers_cubic() {
     let q = CubicSpline::with_velocities(&T, &Y, &V).unwrap();
     for i in 0..4 {
-        let reference = Polynomial::cubic(T[i], T[i + 1], Y[i], Y[i + 1], V[i], V[i + 1]).unwrap();
+        let (start, end) = (Endpoint::new(Y[i], V[i]), Endpoint::new(Y[i + 1], V[i + 1]));
+        let reference = Polynomial::cubic(T[i], T[i + 1], start, end).unwrap();
         // The end of a segment belongs to the next one, where the acceleration jumps.
         for &t in &grid(T[i], T[i + 1], 50)[..50] {
             let (a, b) = (q.state(t), reference.state(t));
@@ -78,6 +79,20 @@ fn trajectory_joins_all_joints_with_common_times() {
     let velocities = [[0.0; 3], [0.1, 0.2, 0.3], [0.0, -0.4, 0.2], [0.0; 3]];
     let given = ViaPointTrajectory::with_velocities(&times, &waypoints, &velocities).unwrap();
     close(given.joints()[2].velocity(1.0), 0.3, 1e-13);
+
+    // The trajectory it holds: the same joints over the knot times, the waypoints at the
+    // knots, at rest past the end.
+    let trajectory = path.clone().into_trajectory();
+    assert_eq!(trajectory.joints(), path.joints());
+    assert_eq!((trajectory.start_time(), trajectory.end_time()), (0.0, 3.0));
+    trajectory.positions_into(2.5, &mut q).unwrap();
+    assert_eq!(q, waypoints[2]);
+    trajectory.state_into(7.0, &mut states).unwrap();
+    for (s, w) in states.iter().zip(waypoints[3]) {
+        close(s.position, w, 1e-14);
+        assert!(s.velocity.abs() < 1e-14);
+    }
+    assert!(trajectory.positions_into(0.0, &mut [0.0; 2]).is_err());
 }
 
 #[test]

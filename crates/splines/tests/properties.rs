@@ -59,7 +59,7 @@ proptest! {
             );
             // Velocity flagged implies position flagged: 1.5616 < 7/3.
             prop_assert!(!s.velocity.exceeds_threshold || s.flagged());
-            prop_assert!(q.tracking_error().total >= 0.0);
+            prop_assert!(q.chord_deviation().total >= 0.0);
         }
     }
 

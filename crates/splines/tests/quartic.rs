@@ -58,7 +58,7 @@ fn procedure1_worked_example_matches_the_exact_answer() {
         [-263.0 / 48.0, 231.0 / 16.0, -175.0 / 16.0, 47.0 / 48.0, 2.0],
         1e-13,
     );
-    let te = q.tracking_error();
+    let te = q.chord_deviation();
     let exact = [
         881.0 / 20160.0,
         60917.0 / 322560.0,
@@ -192,7 +192,7 @@ fn worked_example_snapshot() {
         for p in q.pseudo_knots() {
             out += &format!("  pseudo knot t {} y {}\n", fmt(p.time), fmt(p.value));
         }
-        let te = q.tracking_error();
+        let te = q.chord_deviation();
         let per: Vec<String> = te.per_interval.iter().map(|&x| fmt(x)).collect();
         out += &format!("  tracking error {} = {}\n", per.join(" + "), fmt(te.total));
         let s = q.stability();
@@ -270,10 +270,10 @@ fn pieces_and_pseudo_knots_per_method() {
 }
 
 #[test]
-fn tracking_error_agrees_with_simpson() {
+fn chord_deviation_agrees_with_simpson() {
     for q in all_methods(&UNEVEN_T, &UNEVEN_Y, UNEVEN_START, UNEVEN_END) {
-        let exact = q.tracking_error();
-        let simpson = simpson_tracking_error(&q, &UNEVEN_T, &UNEVEN_Y, 2000);
+        let exact = q.chord_deviation();
+        let simpson = simpson_chord_deviation(&q, &UNEVEN_T, &UNEVEN_Y, 2000);
         for (x, y) in exact.per_interval.iter().zip(&simpson) {
             // Simpson's error at 2000 panels is far below this bound.
             assert!((x - y).abs() <= 1e-10 * y.abs().max(1e-12), "{x} vs {y}");
@@ -708,7 +708,7 @@ fn changs_second_velocity_minimizes_the_second_intervals_tracking_error() {
             acceleration,
         };
         let q = QuarticSpline::chang(&t, &y, UNEVEN_START, second, UNEVEN_END).unwrap();
-        q.tracking_error().per_interval[1]
+        q.chord_deviation().per_interval[1]
     };
     let least = second_te(best);
     for delta in [1e-3, -1e-3, 0.1, -0.1] {

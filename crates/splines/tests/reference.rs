@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use knotpath_profiles::{Polynomial, Profile};
+use knotpath_profiles::{Boundary, Polynomial, Profile};
 use knotpath_splines::{EndState, QuinticSpline, SplineError};
 
 #[test]
@@ -90,7 +90,8 @@ fn two_knots_give_the_quintic_of_the_profiles_crate() {
         EndState::new(-0.1, 0.5),
     )
     .unwrap();
-    let p = Polynomial::quintic(1.0, 2.5, 0.3, -0.4, 0.2, -0.1, 1.0, 0.5).unwrap();
+    let (start, end) = (Boundary::new(0.3, 0.2, 1.0), Boundary::new(-0.4, -0.1, 0.5));
+    let p = Polynomial::quintic(1.0, 2.5, start, end).unwrap();
     for x in grid(1.0, 2.5, 60) {
         close(q.position(x), p.position(x), 1e-13);
         close(q.acceleration(x), p.acceleration(x), 1e-12);
@@ -98,10 +99,10 @@ fn two_knots_give_the_quintic_of_the_profiles_crate() {
 }
 
 #[test]
-fn tracking_error_agrees_with_simpson() {
+fn chord_deviation_agrees_with_simpson() {
     let q = QuinticSpline::clamped(&TIMES, &VALUES, START, END).unwrap();
-    let exact = q.tracking_error();
-    let simpson = simpson_tracking_error(&q, &TIMES, &VALUES, 2000);
+    let exact = q.chord_deviation();
+    let simpson = simpson_chord_deviation(&q, &TIMES, &VALUES, 2000);
     for (x, y) in exact.per_interval.iter().zip(&simpson) {
         assert!((x - y).abs() <= 1e-10 * y.abs().max(1e-12), "{x} vs {y}");
     }

@@ -54,7 +54,7 @@ fn bench(c: &mut Criterion) {
     );
     let cubics: Vec<Polynomial> = (0..6)
         .map(|j| {
-            Polynomial::cubic(0.0, 1.0, 0.0, 0.02 * f64::from(j + 1), 0.0, 0.0).expect("cubic")
+            Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.02 * f64::from(j + 1)).expect("cubic")
         })
         .collect();
     c.bench_function("six cubics, 1 s at 20 kHz, reports only", |b| {

@@ -21,8 +21,8 @@
 //! use knotpath_tracking::{TrackingSettings, thesis_motors, track};
 //! // Two PUMA joints: joint 1 turns slowly, joint 2 faster than its motor allows (Table IV
 //! // motors behind the PUMA gears: joint 1 accelerates at most 0.28 rad/s², joint 2 0.16).
-//! let slow = Polynomial::cubic(0.0, 1.0, 0.0, 0.02, 0.0, 0.0)?; // peak 0.12 rad/s²
-//! let fast = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.0, 0.0)?;
+//! let slow = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.02)?; // peak 0.12 rad/s²
+//! let fast = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.5)?;
 //! let [m1, m2, ..] = thesis_motors();
 //! let tracking = track(&[slow, fast], &[m1, m2], &TrackingSettings::default())?;
 //! let [j1, j2] = &tracking.joints[..] else { unreachable!() };

@@ -102,7 +102,7 @@ impl Default for TrackingSettings {
 /// use knotpath_profiles::Polynomial;
 /// use knotpath_tracking::{StepperMotor, TrackingSettings, track};
 /// // Joint 1 of the PUMA 560 turns 0.1 rad in 2 s behind the Table IV motor.
-/// let q = Polynomial::cubic(0.0, 2.0, 0.0, 0.1, 0.0, 0.0)?;
+/// let q = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 0.1)?;
 /// let motor = StepperMotor::table_iv().with_gear_ratio(62.6111)?;
 /// let tracking = track(&[q], &[motor], &TrackingSettings::default())?;
 /// let report = &tracking.joints[0].report;

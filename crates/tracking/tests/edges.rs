@@ -2,7 +2,7 @@
 //! in motion, degenerate motor figures, very long periods, far time origins, the pulse cap's
 //! rounding, and the report's first step time.
 
-use knotpath_profiles::{Polynomial, Profile, State};
+use knotpath_profiles::{Endpoint, Polynomial, Profile, State};
 use knotpath_tracking::{
     MotorStart, StepperMotor, TrackingError, TrackingSettings, choose_step, thesis_motors, track,
 };
@@ -53,7 +53,7 @@ fn positions_beyond_exact_steps_are_refused_and_the_choice_saturates() {
 fn rounding_slack_does_not_hide_an_acceleration_far_from_zero() {
     let motor = thesis_motors()[0];
     let h = 5.0 * motor.joint_max_acceleration() / 6.0; // cubic: peak 6h/T² = 5 a
-    let q = Polynomial::cubic(0.0, 1.0, 1e6, 1e6 + h, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 1e6, 1e6 + h).expect("cubic");
     let tracking = track(&[q], &[motor], &TrackingSettings::default()).expect("tracks");
     let joint = &tracking.joints[0];
     assert!(joint.report.limit.is_some(), "{}", joint.report);
@@ -78,7 +78,7 @@ fn a_common_period_caps_the_faster_motor_and_the_report_says_so() {
     let fast = StepperMotor::table_iv();
     let slow = StepperMotor::new(400, 50.0 * std::f64::consts::TAU, 1e4, 15_000.0, 1.0)
         .expect("a 15 kHz motor");
-    let q = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0).expect("cubic");
     let tracking = track(&[q, q], &[fast, slow], &TrackingSettings::default()).expect("tracks");
     assert!((tracking.step_period - 1.0 / 15_000.0).abs() < 1e-18);
     for joint in &tracking.joints {
@@ -95,7 +95,8 @@ fn a_common_period_caps_the_faster_motor_and_the_report_says_so() {
 #[test]
 fn a_moving_start_follows_a_profile_that_starts_moving() {
     let motor = thesis_motors()[0];
-    let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.5, 0.5).expect("0.5 rad/s throughout");
+    let q = Polynomial::cubic(0.0, 1.0, Endpoint::new(0.0, 0.5), Endpoint::new(0.5, 0.5))
+        .expect("0.5 rad/s throughout");
     let at_rest = track(&[q], &[motor], &TrackingSettings::default()).expect("tracks");
     let limit = at_rest.joints[0]
         .report
@@ -139,7 +140,7 @@ fn a_period_longer_than_the_span_still_reaches_the_end() {
     let motor = StepperMotor::table_iv()
         .with_max_acceleration(1e12)
         .expect("acceleration");
-    let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.5).expect("cubic");
     let settings = TrackingSettings {
         step_period: Some(2e9),
         ..TrackingSettings::default()
@@ -154,11 +155,11 @@ fn a_period_longer_than_the_span_still_reaches_the_end() {
 #[test]
 fn far_time_origins_are_refused() {
     let motor = thesis_motors()[0];
-    let q = Polynomial::cubic(1e9, 1e9 + 1.0, 0.0, 0.01, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(1e9, 1e9 + 1.0, 0.0, 0.01).expect("cubic");
     let e = track(&[q], &[motor], &TrackingSettings::default()).expect_err("imprecise");
     assert!(matches!(e, TrackingError::ImpreciseTimes { .. }), "{e}");
     // A day from the origin is fine at 50 µs.
-    let q = Polynomial::cubic(86_400.0, 86_401.0, 0.0, 0.01, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(86_400.0, 86_401.0, 0.0, 0.01).expect("cubic");
     let tracking = track(&[q], &[motor], &TrackingSettings::default()).expect("tracks");
     assert!(tracking.joints[0].report.limit.is_none());
 }

@@ -27,9 +27,9 @@ fn scaled_move(
             .min(motor.joint_max_speed() * duration / peak_speed);
     let tf = t0 + duration;
     if quintic {
-        Polynomial::quintic(t0, tf, q0, q0 + h, 0.0, 0.0, 0.0, 0.0)
+        Polynomial::rest_to_rest_quintic(t0, tf, q0, q0 + h)
     } else {
-        Polynomial::cubic(t0, tf, q0, q0 + h, 0.0, 0.0)
+        Polynomial::rest_to_rest_cubic(t0, tf, q0, q0 + h)
     }
     .expect("a valid move")
 }

@@ -24,7 +24,7 @@ fn joint1() -> StepperMotor {
 fn a_feasible_cubic_is_tracked_on_the_nearest_step() {
     let motor = joint1();
     // 0.1 rad in 2 s: peak 0.15 rad/s² (limit 0.278) and 0.075 rad/s (limit 5.0).
-    let q = Polynomial::cubic(0.0, 2.0, 0.3, 0.4, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.3, 0.4).expect("cubic");
     let tracking = track(&[q], &[motor], &TrackingSettings::default()).expect("tracks");
     let joint = &tracking.joints[0];
     let r = motor.resolution();
@@ -100,7 +100,7 @@ fn a_trapezoid_at_the_limits_is_followed() {
 #[test]
 fn beyond_the_acceleration_limit_the_motor_lags_and_says_so() {
     let motor = thesis_motors()[1]; // joint 2: 0.162 rad/s²
-    let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.5, 0.0, 0.0).expect("cubic"); // 3 rad/s²
+    let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.5).expect("cubic"); // 3 rad/s²
     let settings = TrackingSettings {
         settle_time: 3.0,
         ..TrackingSettings::default()
@@ -149,7 +149,7 @@ fn beyond_the_top_speed_the_rate_limit_binds() {
         .with_max_acceleration(1e6)
         .expect("acceleration");
     // 2π·50 = 314 rad/s top; this cubic peaks at 1.5·100/0.2 = 750 rad/s.
-    let q = Polynomial::cubic(0.0, 0.2, 0.0, 100.0, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 0.2, 0.0, 100.0).expect("cubic");
     let settings = TrackingSettings {
         settle_time: 1.0,
         ..TrackingSettings::default()
@@ -179,7 +179,7 @@ fn a_lagging_motor_catches_up_without_overshoot() {
     let motor = joint1();
     let r = motor.resolution();
     let distance = 100.0; // steps
-    let q = Polynomial::quintic(0.0, 1e-3, 0.0, distance * r, 0.0, 0.0, 0.0, 0.0).expect("quintic");
+    let q = Polynomial::rest_to_rest_quintic(0.0, 1e-3, 0.0, distance * r).expect("quintic");
     let settings = TrackingSettings {
         settle_time: 2.0,
         ..TrackingSettings::default()
@@ -220,7 +220,7 @@ fn a_one_millisecond_loop_issues_several_pulses_per_step_time() {
         .with_max_acceleration(1e5)
         .expect("acceleration");
     // Up to 20 pulses per 1 ms; this move peaks at 1.5·20/1 = 30 rad/s, 1910 steps/s.
-    let q = Polynomial::cubic(0.0, 1.0, 0.0, 20.0, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 20.0).expect("cubic");
     let settings = TrackingSettings {
         step_period: Some(1e-3),
         ..TrackingSettings::default()
@@ -242,8 +242,8 @@ fn a_one_millisecond_loop_issues_several_pulses_per_step_time() {
 #[test]
 fn joints_of_different_spans_and_kinds_share_the_step_times() {
     let [m1, m2, ..] = thesis_motors();
-    let early = Polynomial::cubic(0.0, 1.0, 0.0, 0.02, 0.0, 0.0).expect("cubic");
-    let late = Polynomial::quintic(0.5, 2.0, 0.1, 0.12, 0.0, 0.0, 0.0, 0.0).expect("quintic");
+    let early = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.02).expect("cubic");
+    let late = Polynomial::rest_to_rest_quintic(0.5, 2.0, 0.1, 0.12).expect("quintic");
     let profiles: [&dyn Profile; 2] = [&early, &late];
     let settings = TrackingSettings {
         record_positions: false,
@@ -337,7 +337,7 @@ fn bad_motors_are_refused_with_the_value() {
 
 #[test]
 fn bad_settings_and_profiles_are_refused() {
-    let q = Polynomial::cubic(0.0, 1.0, 0.0, 0.01, 0.0, 0.0).expect("cubic");
+    let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 0.01).expect("cubic");
     let m = joint1();
     let with = |step_period, settle_time| TrackingSettings {
         step_period,

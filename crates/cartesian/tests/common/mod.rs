@@ -23,7 +23,7 @@ pub fn example_363_line() -> (
     knotpath_kinematics::Planar2R,
     impl knotpath_cartesian::CartesianPath,
 ) {
-    let x = knotpath_profiles::Polynomial::cubic(0.0, 10.0, 0.41122, -2.8188e-2, 0.0, 0.0)
+    let x = knotpath_profiles::Polynomial::rest_to_rest_cubic(0.0, 10.0, 0.41122, -2.8188e-2)
         .expect("valid");
     let path = knotpath_cartesian::GraphCurve::planar(
         x,

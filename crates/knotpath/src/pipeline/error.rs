@@ -130,6 +130,9 @@ pub enum PipelineError {
         /// kinematics).
         rates: Vec<JointPeak>,
     },
+    /// The arm has no joints: there is no trajectory to plan.
+    #[error("the arm has no joints: there is no trajectory to plan")]
+    NoJoints,
     /// The tracking stage refused the splines, the motors or the settings (e.g. a number of
     /// motors other than the arm's joints).
     #[cfg(feature = "tracking")]

@@ -9,8 +9,8 @@
 //! path (the forward kinematics of the splines against the path at equal times, densely; the
 //! splines pass through the knots but bulge between them, so this one is measured, not
 //! guaranteed), each joint's continuity at the breakpoints, its exact peak velocity and
-//! acceleration, the thesis's tracking error of the spline against the chords, and each
-//! motor's tracking report.
+//! acceleration, its deviation from the chords between the knots (the thesis's tracking
+//! error), and each motor's tracking report.
 //!
 //! ```
 //! use knotpath::cartesian::{GraphCurve, Tolerances, affine};
@@ -20,7 +20,7 @@
 //! use nalgebra::UnitQuaternion;
 //!
 //! // The slides' Example 363: a 2R tip along a line, rest to rest in 10 s.
-//! let x = Polynomial::cubic(0.0, 10.0, 0.41122, -0.028188, 0.0, 0.0)?;
+//! let x = Polynomial::rest_to_rest_cubic(0.0, 10.0, 0.41122, -0.028188)?;
 //! let path = GraphCurve::planar(x, affine(-0.25988, 0.3705), UnitQuaternion::identity())?;
 //! let arm = Planar2R::new(0.25, 0.25)?;
 //! let tolerances = Tolerances { curvature: 1.0, polygon_area: 0.01, angle: 0.01,
@@ -55,7 +55,7 @@ use knotpath_cartesian::{
     knot_at, knot_joint, knot_times, path_joint_motion_with,
 };
 use knotpath_kinematics::Arm;
-use knotpath_profiles::Profile;
+use knotpath_profiles::{Profile, Trajectory};
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{StepperMotor, TrackingSettings, track};
 
@@ -365,7 +365,7 @@ where
                         / path_acceleration.value.abs(),
                     velocity_limit: limit_of(self.arm.velocity_limits(), j),
                     acceleration_limit: limit_of(self.arm.acceleration_limits(), j),
-                    spline_error: s.tracking_error().total,
+                    spline_error: s.chord_deviation().total,
                     #[cfg(feature = "tracking")]
                     motor: tracking.as_ref().map(|t| t.joints[j].report),
                 }
@@ -406,7 +406,8 @@ where
         Ok(PipelinePlan {
             knots,
             approximation: cartesian,
-            splines,
+            // The one refusal is no joint at all.
+            splines: Trajectory::new(splines).map_err(|_| PipelineError::NoJoints)?,
             end_states,
             report,
             #[cfg(feature = "tracking")]

@@ -5,6 +5,7 @@ use std::fmt;
 use knotpath_cartesian::{
     ApproximationReport, Deviation, DeviationReport, JointPeak, Knot, SingularityPass,
 };
+use knotpath_profiles::Trajectory;
 use knotpath_splines::{Continuity, EndState, Peak, Stability};
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{JointReport, Tracking};
@@ -20,8 +21,8 @@ pub struct PipelinePlan<J> {
     /// The Cartesian stage's own report (segments, lines, polygon sides, deviations, the
     /// intervals it could not bring within the tolerances).
     pub approximation: ApproximationReport,
-    /// One spline per joint, in joint order.
-    pub splines: Vec<JointSpline>,
+    /// One spline per joint, in joint order, on one clock: `splines[j]` is joint j's.
+    pub splines: Trajectory<JointSpline>,
     /// The (start, end) state each spline was built with.
     pub end_states: Vec<(EndState, EndState)>,
     /// What each stage achieved.

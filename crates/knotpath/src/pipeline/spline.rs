@@ -3,7 +3,8 @@
 
 use knotpath_profiles::{Profile, State};
 use knotpath_splines::{
-    Continuity, EndState, Peak, QuarticSpline, QuinticSpline, SplineError, Stability, TrackingError,
+    ChordDeviation, Continuity, EndState, Peak, QuarticSpline, QuinticSpline, SplineError,
+    Stability,
 };
 
 /// How each joint's knots are joined.
@@ -142,12 +143,13 @@ impl JointSpline {
         }
     }
 
-    /// The thesis's tracking error: ∫ (Q − L)² dt against the chords between the knots.
+    /// The deviation ∫ (Q − L)² dt from the chords between the knots (the thesis's tracking
+    /// error).
     #[must_use]
-    pub fn tracking_error(&self) -> TrackingError {
+    pub fn chord_deviation(&self) -> ChordDeviation {
         match self {
-            Self::Quartic(q) => q.tracking_error(),
-            Self::Quintic(q) => q.tracking_error(),
+            Self::Quartic(q) => q.chord_deviation(),
+            Self::Quintic(q) => q.chord_deviation(),
         }
     }
 }

@@ -8,9 +8,9 @@ mod smoothness;
 
 pub use procedures::QUARTIC_MIN_KNOTS;
 
+use crate::chord_deviation::{ChordDeviation, chord_deviation};
 use crate::piecewise::{PiecewisePolynomial, piecewise_spline};
 use crate::stability::Stability;
-use crate::tracking_error::{TrackingError, tracking_error};
 
 /// How a [`QuarticSpline`] was built.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -61,7 +61,7 @@ pub struct QuarticSegment {
 /// Built by [`procedure1`](Self::procedure1), [`procedure2`](Self::procedure2) or
 /// [`chang`](Self::chang). The result carries its [`Stability`] report (does the knot
 /// sequence let the forward recursion amplify an error's effect on the position, or the
-/// velocity error itself?) and its [`TrackingError`] against the
+/// velocity error itself?) and its [`ChordDeviation`] from the
 /// chords between the knots. It implements [`Profile`](knotpath_profiles::Profile); for monotone sampling use
 /// [`cursor`](Self::cursor).
 ///
@@ -146,12 +146,12 @@ impl QuarticSpline {
         self.stability
     }
 
-    /// The tracking error against the chords between the user's knots (thesis section 3.5),
-    /// integrated exactly. Computed on each call (O(n), one allocation), so that building a
+    /// The deviation ∫ (Q − L)² from the chords between the user's knots (the thesis's
+    /// tracking error, section 3.5), integrated exactly. Computed on each call (O(n), one allocation), so that building a
     /// spline does not pay for it.
     #[must_use]
-    pub fn tracking_error(&self) -> TrackingError {
-        tracking_error(&self.piecewise, &self.knot_times, &self.knot_values)
+    pub fn chord_deviation(&self) -> ChordDeviation {
+        chord_deviation(&self.piecewise, &self.knot_times, &self.knot_values)
     }
 
     /// The pieces in the thesis's a … e naming.

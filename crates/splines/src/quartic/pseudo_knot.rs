@@ -69,7 +69,7 @@ pub(crate) fn pseudo_knot_block(left: KnotState, y_r: f64, v_r: f64, c_r: f64, h
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tracking_error::squared_deviation;
+    use crate::chord_deviation::squared_deviation;
     use knotpath_profiles::evaluate_power_series;
 
     const LEFT: KnotState = KnotState {

@@ -121,7 +121,7 @@ pub fn assert_piece(actual: &[f64; 5], abcde: [f64; 5], tol: f64) {
 
 /// ∫ (p − chord)² over each knot interval by composite Simpson with `panels` panels per
 /// interval: a second method for the exact tracking error.
-pub fn simpson_tracking_error(
+pub fn simpson_chord_deviation(
     p: &impl Profile,
     times: &[f64],
     values: &[f64],

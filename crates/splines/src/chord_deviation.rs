@@ -1,12 +1,15 @@
-//! The thesis's tracking error (section 3.5): TEᵢ = ∫ₜᵢ^ₜᵢ₊₁ (Q(t) − Lᵢ(t))² dt, Lᵢ the chord
-//! from (tᵢ, yᵢ) to (tᵢ₊₁, yᵢ₊₁), integrated exactly (the integrand is a polynomial).
+//! The chord deviation of a spline, which the thesis calls its tracking error (section 3.5):
+//! TEᵢ = ∫ₜᵢ^ₜᵢ₊₁ (Q(t) − Lᵢ(t))² dt, Lᵢ the chord from (tᵢ, yᵢ) to (tᵢ₊₁, yᵢ₊₁), integrated
+//! exactly (the integrand is a polynomial). Nothing to do with a motor's tracking: the
+//! tracking crate's errors are about that.
 
 use crate::piecewise::PiecewisePolynomial;
 
-/// The tracking error of a spline against the chords between its knots, per knot interval and
-/// in total (units: position² · time, e.g. rad² s).
+/// How far a spline strays from the chords between its knots: ∫ (Q − L)² dt per knot interval
+/// and in total (units: position² · time, e.g. rad² s). The thesis's "tracking error" TEᵢ
+/// (section 3.5), the measure the quartics' pseudo knots minimize.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TrackingError {
+pub struct ChordDeviation {
     /// TEᵢ for each knot interval [tᵢ, tᵢ₊₁] of the user's knots (pseudo knots are inside
     /// intervals and do not start one).
     pub per_interval: Vec<f64>,
@@ -51,13 +54,13 @@ pub(crate) fn squared_deviation<const K: usize>(p: &[f64; K], h: f64, y: f64, m:
     2.0 * h * sum
 }
 
-/// The tracking error of `spline` against the chords through (`times`, `values`), whose
+/// The chord deviation of `spline` against the chords through (`times`, `values`), whose
 /// times are a subset of the spline's breakpoints containing its first and last.
-pub(crate) fn tracking_error<const K: usize>(
+pub(crate) fn chord_deviation<const K: usize>(
     spline: &PiecewisePolynomial<K>,
     times: &[f64],
     values: &[f64],
-) -> TrackingError {
+) -> ChordDeviation {
     let breaks = spline.times();
     let mut per_interval = vec![0.0; times.len().saturating_sub(1)];
     let mut interval = 0;
@@ -78,7 +81,7 @@ pub(crate) fn tracking_error<const K: usize>(
         );
     }
     let total = per_interval.iter().sum();
-    TrackingError {
+    ChordDeviation {
         per_interval,
         total,
     }
