@@ -74,7 +74,7 @@ impl Tolerances {
 /// use nalgebra::Isometry3;
 ///
 /// // A 0.5 m line: ε1 = 0.4 / 0.5 m = 0.8 1/m, E = 0.01, ε2 = (π/26)/12.
-/// let law = Polynomial::cubic(0.0, 1.0, 0.0, 1.0, 0.0, 0.0)?;
+/// let law = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0)?;
 /// let line = LinePath::new(Isometry3::translation(0.0, 0.0, 0.0),
 ///                          Isometry3::translation(0.3, 0.4, 0.0), law)?;
 /// let derived = Segmentation::default().resolve(&line)?;

@@ -19,7 +19,7 @@ pub const PATH_LENGTH_INTERVALS: usize = 256;
 /// use knotpath_profiles::Polynomial;
 /// use nalgebra::Isometry3;
 ///
-/// let law = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0)?;
+/// let law = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 1.0)?;
 /// let line = LinePath::new(Isometry3::translation(0.0, 0.0, 0.0),
 ///                          Isometry3::translation(0.3, 0.4, 0.0), law)?;
 /// assert!((path_length(&line)? - 0.5).abs() < 1e-15);

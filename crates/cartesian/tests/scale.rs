@@ -37,7 +37,7 @@ fn corner(s: f64, time_scale: f64) -> CornerPath {
 /// A line across the 2R's workspace (0.3, 0.1) → (0.1, 0.35), rest to rest in 2 s, scaled by
 /// `s`.
 fn line(s: f64) -> LinePath<Polynomial> {
-    let law = Polynomial::cubic(0.0, 2.0, 0.0, 1.0, 0.0, 0.0).expect("valid");
+    let law = Polynomial::rest_to_rest_cubic(0.0, 2.0, 0.0, 1.0).expect("valid");
     LinePath::new(
         Isometry3::translation(0.3 * s, 0.1 * s, 0.0),
         Isometry3::translation(0.1 * s, 0.35 * s, 0.0),

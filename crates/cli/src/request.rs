@@ -1,7 +1,7 @@
 //! A job, checked and built: the library's own objects for each kind of motion.
 
 use knotpath::avoidance::{self, Obstacle};
-use knotpath::profiles::Profile;
+use knotpath::profiles::Trajectory;
 use nalgebra::Point3;
 
 pub use crate::arm::CartesianRequest;
@@ -17,7 +17,7 @@ pub struct JointsRequest {
     /// The law joining them.
     pub law: LawKind,
     /// One profile per joint.
-    pub profiles: Vec<Box<dyn Profile>>,
+    pub profiles: Trajectory,
 }
 
 /// A SIR-1 move around an obstacle.

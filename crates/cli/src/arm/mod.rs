@@ -13,7 +13,7 @@ use std::sync::Arc;
 use knotpath::cartesian::{CartesianPath, Deviation, Settings, TaskTarget, Tolerances};
 use knotpath::kinematics::{Arm, DynArm, JointLimits, KinematicsError, Sir1, joint_vector};
 use knotpath::pipeline::{EndStates, OutputChecks, SplineChoice};
-use knotpath::profiles::Profile;
+use knotpath::profiles::Trajectory;
 use knotpath::tracking::{StepperMotor, TrackingSettings};
 use nalgebra::Isometry3;
 
@@ -44,7 +44,7 @@ pub struct CartesianRequest {
 /// What the pipeline gives for a Cartesian path.
 pub struct CartesianPlan {
     /// One spline per joint.
-    pub profiles: Vec<Box<dyn Profile>>,
+    pub profiles: Trajectory,
     /// The knot table.
     pub knots: Vec<KnotRow>,
     /// The pipeline's report.

@@ -4,7 +4,6 @@
 use knotpath::cartesian::{CartesianError, TaskTarget};
 use knotpath::kinematics::Arm;
 use knotpath::pipeline::{Pipeline, PipelineError};
-use knotpath::profiles::Profile;
 
 use super::{CartesianPlan, CartesianRequest, Motors};
 use crate::outcome::{KnotRow, PlanError, PlanFailure, failure};
@@ -82,11 +81,7 @@ where
         .collect();
     let report = plan.report.to_string();
     Ok(CartesianPlan {
-        profiles: plan
-            .splines
-            .into_iter()
-            .map(|s| Box::new(s) as Box<dyn Profile>)
-            .collect(),
+        profiles: plan.splines.into_boxed(),
         knots,
         report,
     })

@@ -8,6 +8,7 @@ mod path;
 mod tracking;
 
 use knotpath::pipeline::EndStates;
+use knotpath::profiles::SampleGrid;
 
 use self::arm::build_arm;
 use self::cartesian::cartesian;
@@ -116,7 +117,9 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
         }
         None => DEFAULT_RATE,
     };
-    let samples = crate::export::sample_count(t0, tf, rate);
+    let samples = SampleGrid::new(t0, tf, rate)
+        .map_err(|e| FieldError::new("output.rate", e))?
+        .count();
     if samples > MAX_SAMPLES {
         return Err(FieldError::new(
             "output.rate",

@@ -6,7 +6,7 @@ use knotpath::avoidance::{
 };
 use knotpath::cartesian::thesis::{THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_START_TIME};
 use knotpath::cartesian::{CartesianPath, CornerPath, LinePath, ThesisCycloid};
-use knotpath::profiles::Profile;
+use knotpath::profiles::{Profile, ProfileError, Sequence, Trajectory};
 use knotpath::splines::ViaPointTrajectory;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
@@ -19,7 +19,7 @@ use crate::job::{
     AvoidSpec, CornersSpec, Exactly, JointsSpec, LawKind, LawSpec, LineSpec, ObstacleSpec,
     PoseSpec, ThesisCycloidSpec,
 };
-use crate::law::{Law, Stops};
+use crate::law::rest_to_rest;
 use crate::request::{AvoidRequest, JointsRequest};
 
 fn rotation(field: &str, rpy: Option<&Exactly<f64, 3>>) -> Result<UnitQuaternion<f64>, FieldError> {
@@ -75,7 +75,7 @@ pub(super) fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, Fiel
         law.start_time.unwrap_or(0.0),
     )?;
     let blend = blend(field, law)?;
-    let profile = Law::rest_to_rest(law.kind, (t0, t0 + duration), (0.0, 1.0), blend)
+    let profile = rest_to_rest(law.kind, (t0, t0 + duration), (0.0, 1.0), blend)
         .map_err(|e| FieldError::new(field, e))?
         .ok_or_else(|| {
             FieldError::new(
@@ -198,30 +198,30 @@ pub(super) fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRe
         arm.check_joints(waypoint)
             .map_err(|e| FieldError::new(field, e))?;
     }
-    let profiles: Vec<Box<dyn Profile>> = if law.kind == LawKind::ViaCubic {
+    let profiles = if law.kind == LawKind::ViaCubic {
         let trajectory = ViaPointTrajectory::with_heuristic(&spec.times, &spec.waypoints)
             .map_err(|e| FieldError::new("path", e))?;
-        trajectory
-            .joints()
-            .iter()
-            .map(|s| Box::new(s.clone()) as Box<dyn Profile>)
-            .collect()
+        trajectory.into_trajectory().into_boxed()
     } else {
-        let mut profiles: Vec<Box<dyn Profile>> = Vec::with_capacity(joints);
+        let mut profiles: Vec<Box<dyn Profile + Send + Sync>> = Vec::with_capacity(joints);
         for j in 0..joints {
             let mut segments = Vec::with_capacity(spec.times.len() - 1);
             for (i, w) in spec.times.windows(2).enumerate() {
                 let q = (spec.waypoints[i][j], spec.waypoints[i + 1][j]);
-                let segment = Law::rest_to_rest(law.kind, (w[0], w[1]), q, blend)
+                let segment = rest_to_rest(law.kind, (w[0], w[1]), q, blend)
                     .map_err(|e| FieldError::new("path.law", e))?
                     .ok_or_else(|| FieldError::new("path.law.kind", "not a rest-to-rest law"))?;
                 segments.push(segment);
             }
-            let stops = Stops::new(segments)
-                .ok_or_else(|| FieldError::new("path.times", "needs at least 2 times"))?;
+            let stops = Sequence::new(segments).map_err(|e| match e {
+                ProfileError::TooFew { .. } => {
+                    FieldError::new("path.times", "needs at least 2 times")
+                }
+                e => FieldError::new("path.times", e),
+            })?;
             profiles.push(Box::new(stops));
         }
-        profiles
+        Trajectory::new(profiles).map_err(|e| FieldError::new("path.waypoints", e))?
     };
     Ok(JointsRequest {
         times: spec.times.clone(),
