@@ -86,7 +86,7 @@ const CI_STEPS: &[Step] = &[
     ]),
     Step {
         env: &[("RUSTDOCFLAGS", "-D warnings")],
-        args: &["doc", "--workspace", "--no-deps"],
+        args: &["doc", "--workspace", "--no-deps", "--exclude", "xtask"],
     },
     alone!("profiles"),
     alone!("kinematics"),

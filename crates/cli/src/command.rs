@@ -17,7 +17,7 @@ use crate::export::{
     Trajectory, stream_trajectory, write_knots,
 };
 use crate::load::parse_job;
-use crate::plan::{PlanError, PlanFailure, Planned, check_reach, plan};
+use crate::plan::{JobPlan, PlanError, PlanFailure, check_reach, plan};
 use crate::progress::{self, Stage};
 
 /// The directory `plan` writes into when no `--out` is given: `knotpath-out/<job name>`.
@@ -47,6 +47,8 @@ pub enum Command {
         /// The job file (TOML).
         job: PathBuf,
         /// The output directory [default: knotpath-out/<job name>].
+        // The help text is the doc comment as written; `<job name>` is not HTML.
+        #[allow(rustdoc::invalid_html_tags)]
         #[arg(long, short)]
         out: Option<PathBuf>,
         /// Never draw progress (it is drawn only on a terminal, and only when a stage takes
@@ -226,9 +228,9 @@ pub struct Rendered {
 }
 
 /// A planned request and what its export needs.
-struct PlannedJob {
+struct ExportJob {
     head: String,
-    planned: Planned,
+    planned: JobPlan,
     names: Vec<String>,
     limits: Vec<JointLimits>,
     velocity_limits: Vec<f64>,
@@ -236,7 +238,7 @@ struct PlannedJob {
     rate: f64,
 }
 
-fn plan_request(request: Request, path: &Path, show: bool) -> Result<PlannedJob, CliError> {
+fn plan_request(request: Request, path: &Path, show: bool) -> Result<ExportJob, CliError> {
     let head = summary(&request);
     let (names, rate, limits) = (
         request.joint_names.clone(),
@@ -257,7 +259,7 @@ fn plan_request(request: Request, path: &Path, show: bool) -> Result<PlannedJob,
             source,
         },
     })?;
-    Ok(PlannedJob {
+    Ok(ExportJob {
         head,
         planned,
         names,
@@ -283,7 +285,7 @@ pub fn render_text(text: &str, path: &Path) -> Result<Rendered, CliError> {
 /// Streams the trajectory, then writes the knot table and the report, each to the writer
 /// `open` gives for its file name.
 fn render<W: std::io::Write>(
-    job: &PlannedJob,
+    job: &ExportJob,
     path: &Path,
     dir: &Path,
     show: bool,

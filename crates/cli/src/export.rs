@@ -113,19 +113,7 @@ pub struct SampleSummary {
     pub joints: Vec<JointRange>,
 }
 
-/// How far past a joint limit a sample may be and still pass, rad: the rounding of a law
-/// that ends exactly on the limit (a quintic to π on a one-turn joint ends 4e-16 past it).
-/// The pipeline's own (`knotpath::pipeline::LIMIT_SLACK`).
-pub const LIMIT_SLACK: f64 = knotpath::pipeline::LIMIT_SLACK;
-
-/// How far past a velocity or acceleration limit, relatively, a sample may be and still pass:
-/// rounding only (the pipeline keeps the splines' exact peaks within the limits).
-pub const RATE_SLACK: f64 = 1e-12;
-
-/// How far past a tolerance, relatively, a sample's deviation from the path may be and still
-/// pass: the rounding of the forward kinematics (the pipeline keeps a bound between its own
-/// samples within the tolerances).
-pub const DEVIATION_SLACK: f64 = 1e-9;
+pub use crate::outcome::{DEVIATION_SLACK, LIMIT_SLACK, RATE_SLACK};
 
 /// Why a trajectory could not be exported.
 #[derive(Debug)]

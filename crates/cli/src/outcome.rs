@@ -1,9 +1,23 @@
-//! What planning gives back besides the trajectory: the knot table's rows, and why a plan
-//! failed.
+//! What planning gives back besides the trajectory (the knot table's rows), why a plan
+//! failed, and the slack within which the planned trajectory is held to its limits.
 
 use nalgebra::{UnitQuaternion, Vector3};
 
 use crate::fields::FieldError;
+
+/// How far past a joint limit a sample may be and still pass, rad: the rounding of a law
+/// that ends exactly on the limit (a quintic to π on a one-turn joint ends 4e-16 past it).
+/// The pipeline's own (`knotpath::pipeline::LIMIT_SLACK`).
+pub const LIMIT_SLACK: f64 = knotpath::pipeline::LIMIT_SLACK;
+
+/// How far past a velocity or acceleration limit, relatively, a sample may be and still pass:
+/// rounding only (the pipeline keeps the splines' exact peaks within the limits).
+pub const RATE_SLACK: f64 = 1e-12;
+
+/// How far past a tolerance, relatively, a sample's deviation from the path may be and still
+/// pass: the rounding of the forward kinematics (the pipeline keeps a bound between its own
+/// samples within the tolerances).
+pub const DEVIATION_SLACK: f64 = 1e-9;
 
 /// One row of the knot table: a knot of a Cartesian path, a waypoint or a via point.
 #[derive(Debug, Clone, PartialEq)]

@@ -14,8 +14,8 @@ use knotpath::tracking::track;
 use crate::arm::{BuiltArm, JobArm, Motors};
 pub use crate::arm::{RATE_SAMPLES, REACH_SAMPLES};
 use crate::fields::FieldError;
-use crate::outcome::failure;
 pub use crate::outcome::{KnotRow, PlanError, PlanFailure};
+use crate::outcome::{RATE_SLACK, failure};
 use crate::request::{AvoidRequest, JointsRequest, Motion, Request};
 
 /// What every exported sample of a Cartesian path is checked against: the path itself, by
@@ -43,7 +43,7 @@ impl PathCheck {
 }
 
 /// A planned job.
-pub struct Planned {
+pub struct JobPlan {
     /// One profile per joint: position, velocity and acceleration at any time.
     pub profiles: Trajectory,
     /// For a Cartesian path whose tolerances are enforced, the check of every exported
@@ -55,7 +55,7 @@ pub struct Planned {
     pub report: String,
 }
 
-impl Planned {
+impl JobPlan {
     /// The trajectory's interval: the earliest start and the latest end of the joints.
     #[must_use]
     pub fn interval(&self) -> (f64, f64) {
@@ -120,7 +120,7 @@ fn law_rates(arm: &BuiltArm, profiles: &Trajectory, rate: f64) -> Result<(), Fie
                 ("acceleration", s.acceleration, acceleration.get(j)),
             ] {
                 if let Some(&limit) = limit
-                    && exceeds(value.abs(), limit * (1.0 + crate::export::RATE_SLACK))
+                    && exceeds(value.abs(), limit * (1.0 + RATE_SLACK))
                 {
                     return Err(FieldError::new(
                         "path.law",
@@ -141,7 +141,7 @@ fn law_rates(arm: &BuiltArm, profiles: &Trajectory, rate: f64) -> Result<(), Fie
 /// # Errors
 /// [`PlanError::Field`] for a path the arm cannot reach, [`PlanError::Failure`] for a stage
 /// that failed.
-pub fn plan(request: Request) -> Result<Planned, PlanError> {
+pub fn plan(request: Request) -> Result<JobPlan, PlanError> {
     check_reach(&request)?;
     let tracking = request.tracking.as_ref();
     let arm = &request.arm;
@@ -160,7 +160,7 @@ pub fn plan(request: Request) -> Result<Planned, PlanError> {
                     },
                 },
             });
-            Ok(Planned {
+            Ok(JobPlan {
                 profiles: planned.profiles,
                 path_check,
                 knots: planned.knots,
@@ -179,7 +179,7 @@ fn plan_joints(
     arm: &BuiltArm,
     request: JointsRequest,
     tracking: Option<&Motors>,
-) -> Result<Planned, PlanError> {
+) -> Result<JobPlan, PlanError> {
     let knots = request
         .times
         .iter()
@@ -209,7 +209,7 @@ fn plan_joints(
         request.law
     );
     track_into(&mut report, &request.profiles, tracking)?;
-    Ok(Planned {
+    Ok(JobPlan {
         profiles: request.profiles,
         path_check: None,
         knots,
@@ -221,7 +221,7 @@ fn plan_avoid(
     arm: &knotpath::kinematics::Sir1,
     request: &AvoidRequest,
     tracking: Option<&Motors>,
-) -> Result<Planned, PlanError> {
+) -> Result<JobPlan, PlanError> {
     let plan = plan_points(
         arm,
         &request.obstacle,
@@ -281,7 +281,7 @@ fn plan_avoid(
     let _ = writeln!(report, "planned path: {}", plan.verification);
     let profiles = plan.trajectory.trajectory().clone().into_boxed();
     track_into(&mut report, &profiles, tracking)?;
-    Ok(Planned {
+    Ok(JobPlan {
         profiles,
         path_check: None,
         knots,

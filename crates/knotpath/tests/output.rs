@@ -14,7 +14,7 @@ use knotpath::cartesian::{
 };
 use knotpath::kinematics::{Arm, Elbow, Planar2R, Puma560Dh, Singularity};
 use knotpath::pipeline::{
-    EndStates, GRADING_RATIO, OutputChecks, Pipeline, PipelineError, PipelinePlan, Quantity,
+    EndStates, GRADING_RATIO, OutputChecks, Pipeline, PipelineError, PlannedPath, Quantity,
     RefinementLimit, SplineChoice,
 };
 use knotpath::profiles::{Endpoint, Polynomial, Profile, Trapezoidal};
@@ -68,7 +68,7 @@ struct Sampled {
 fn sample<A, P>(
     arm: &A,
     path: &P,
-    plan: &PipelinePlan<A::Joints>,
+    plan: &PlannedPath<A::Joints>,
     shift: f64,
     tip: impl Fn(&A::Joints) -> (Vector3<f64>, Option<Matrix3<f64>>),
 ) -> Result<Sampled, TestCaseError>
@@ -121,7 +121,7 @@ where
 
 /// What [`every_method`] found: the methods that planned (each checked), and the
 /// reference's refusal where it refused.
-struct Planned {
+struct MethodOutcomes {
     methods: Vec<SplineChoice>,
     reference_refusal: Option<PipelineError>,
 }
@@ -134,13 +134,13 @@ fn every_method<A, P>(
     tolerances: Tolerances,
     shift: f64,
     tip: impl Fn(&A::Joints) -> (Vector3<f64>, Option<Matrix3<f64>>) + Copy,
-) -> Result<Planned, TestCaseError>
+) -> Result<MethodOutcomes, TestCaseError>
 where
     A: Arm,
     A::Target: knotpath::cartesian::TaskTarget,
     P: CartesianPath + ?Sized,
 {
-    let mut planned = Planned {
+    let mut planned = MethodOutcomes {
         methods: Vec::new(),
         reference_refusal: None,
     };
@@ -222,7 +222,7 @@ fn reference_plans_within_the_paths_needs<P: CartesianPath + ?Sized>(
     arm: &Puma560Dh,
     configuration: knotpath::kinematics::Puma560Configuration,
     path: &P,
-    planned: &Planned,
+    planned: &MethodOutcomes,
 ) -> Result<(), TestCaseError> {
     let Some(refusal) = &planned.reference_refusal else {
         prop_assert!(planned.methods.contains(&SplineChoice::Reference));
@@ -395,7 +395,7 @@ fn puma_corners(
     spacing: f64,
     position_tolerance: f64,
     shift: f64,
-) -> Result<Planned, TestCaseError> {
+) -> Result<MethodOutcomes, TestCaseError> {
     let arm = Puma560Dh::classic();
     let q0 = puma_joints(offsets[0]);
     let start = arm.forward(&q0);

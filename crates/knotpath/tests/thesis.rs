@@ -13,13 +13,13 @@ use knotpath::cartesian::thesis::{
 };
 use knotpath::cartesian::{CartesianPath, ThesisCycloid};
 use knotpath::pipeline::{
-    EndStates, JointSpline, OutputChecks, Pipeline, PipelinePlan, SplineChoice,
+    EndStates, JointSpline, OutputChecks, Pipeline, PlannedPath, SplineChoice,
 };
 use knotpath::profiles::Profile;
 use knotpath::tracking::TrackingSettings;
 use knotpath::tracking::table_iv::thesis_motors;
 
-fn thesis_plan(spline: SplineChoice) -> PipelinePlan<[f64; 6]> {
+fn thesis_plan(spline: SplineChoice) -> PlannedPath<[f64; 6]> {
     let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
     // The thesis's own results: its knots, reported (enforced, the rest end states would need
     // accelerations far beyond the arm's limits, and Procedure 1's knots would be graded).

@@ -6,7 +6,7 @@ use knotpath::cartesian::thesis::{
 };
 use knotpath::cartesian::{CartesianPath, ThesisCycloid};
 use knotpath::kinematics::Puma560;
-use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, PipelinePlan, SplineChoice};
+use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, PlannedPath, SplineChoice};
 use knotpath::profiles::Profile;
 use plotters::prelude::SeriesLabelPosition;
 
@@ -45,7 +45,7 @@ pub fn figures() -> Result<Vec<Figure>> {
 }
 
 /// Joint 1's spline of `plan`, densely, as (t s, q1 rad).
-fn joint_1(plan: &PipelinePlan<[f64; 6]>) -> Vec<(f64, f64)> {
+fn joint_1(plan: &PlannedPath<[f64; 6]>) -> Vec<(f64, f64)> {
     let spline = &plan.splines[0];
     sample(
         spline.start_time(),
@@ -56,12 +56,12 @@ fn joint_1(plan: &PipelinePlan<[f64; 6]>) -> Vec<(f64, f64)> {
 }
 
 /// Joint 1's knots of `plan`, as (t s, q1 rad).
-fn joint_1_knots(plan: &PipelinePlan<[f64; 6]>) -> Vec<(f64, f64)> {
+fn joint_1_knots(plan: &PlannedPath<[f64; 6]>) -> Vec<(f64, f64)> {
     plan.times().into_iter().zip(plan.joint(0)).collect()
 }
 
 /// The panel shared by Figures 8 and 9.
-fn joint_1_panel(title: &str, plan: &PipelinePlan<[f64; 6]>, name: &str) -> Panel {
+fn joint_1_panel(title: &str, plan: &PlannedPath<[f64; 6]>, name: &str) -> Panel {
     Panel::new(title, "t (s)", "q1 (rad)")
         .with(Series::line(name, joint_1(plan), PALETTE[0]))
         .with(Series::points(
@@ -73,7 +73,7 @@ fn joint_1_panel(title: &str, plan: &PipelinePlan<[f64; 6]>, name: &str) -> Pane
 }
 
 /// Figure 8: Procedure 1.
-fn figure_8(plan: &PipelinePlan<[f64; 6]>) -> Figure {
+fn figure_8(plan: &PlannedPath<[f64; 6]>) -> Figure {
     Figure::single(
         "thesis_figure_8_procedure1.svg",
         joint_1_panel(
@@ -85,7 +85,7 @@ fn figure_8(plan: &PipelinePlan<[f64; 6]>) -> Figure {
 }
 
 /// Figure 9: Procedure 2, its pseudo knots, and Procedure 1 for comparison.
-fn figure_9(first: &PipelinePlan<[f64; 6]>, second: &PipelinePlan<[f64; 6]>) -> Figure {
+fn figure_9(first: &PlannedPath<[f64; 6]>, second: &PlannedPath<[f64; 6]>) -> Figure {
     let knots = second.times();
     let spline = &second.splines[0];
     let pseudo: Vec<(f64, f64)> = spline
@@ -131,12 +131,12 @@ fn figure_9(first: &PipelinePlan<[f64; 6]>, second: &PipelinePlan<[f64; 6]>) -> 
 }
 
 /// The joint vector of every spline of `plan` at `t`.
-fn joints_at(plan: &PipelinePlan<[f64; 6]>, t: f64) -> [f64; 6] {
+fn joints_at(plan: &PlannedPath<[f64; 6]>, t: f64) -> [f64; 6] {
     std::array::from_fn(|j| plan.splines[j].position(t))
 }
 
 /// The cycloid in the base X–Y plane, mm, with the knots and the splines' forward kinematics.
-fn cartesian(arm: &Puma560, path: &ThesisCycloid, plan: &PipelinePlan<[f64; 6]>) -> Figure {
+fn cartesian(arm: &Puma560, path: &ThesisCycloid, plan: &PlannedPath<[f64; 6]>) -> Figure {
     let (t0, t1) = (path.start_time(), path.end_time());
     let xy = |p: nalgebra::Point3<f64>| (MM * p.x, MM * p.y);
     let fk = sample(t0, t1, SPLINE_SAMPLES, |t| {
@@ -187,7 +187,7 @@ fn peak(points: &[(f64, f64)]) -> f64 {
 }
 
 /// The position deviation of the joint-space lines between knots and of the splines.
-fn deviation(arm: &Puma560, path: &ThesisCycloid, plan: &PipelinePlan<[f64; 6]>) -> Figure {
+fn deviation(arm: &Puma560, path: &ThesisCycloid, plan: &PlannedPath<[f64; 6]>) -> Figure {
     let (t0, t1) = (path.start_time(), path.end_time());
     let off = |q: &[f64; 6], t: f64| {
         let d = (arm.forward(q).translation.vector - path.pose(t).translation.vector).norm();

@@ -1,6 +1,6 @@
 //! The job's arm as one value: [`BuiltArm`] holds any arm of the library, in its
-//! configuration, behind the object-safe [`JobArm`]; the Cartesian checks ([`reach`]) and the
-//! pipeline ([`pipeline`]) run through it, generic over the arm inside, so that nothing else
+//! configuration, behind the object-safe [`JobArm`]; the Cartesian checks (`reach`) and the
+//! pipeline (`pipeline`) run through it, generic over the arm inside, so that nothing else
 //! matches on the arm's kind.
 
 mod pipeline;
@@ -66,13 +66,13 @@ pub trait JobArm: Send + Sync {
     /// reaches positions only); `None` for a joint vector of the wrong length.
     fn deviation(&self, pose: &Isometry3<f64>, q: &[f64]) -> Option<Deviation>;
 
-    /// The checks of a Cartesian path before planning ([`reach`]).
+    /// The checks of a Cartesian path before planning (`reach`).
     ///
     /// # Errors
     /// A [`FieldError`] on `path` saying where the arm cannot follow it.
     fn check_cartesian(&self, request: &CartesianRequest) -> Result<(), FieldError>;
 
-    /// The pipeline on a Cartesian path ([`pipeline`]).
+    /// The pipeline on a Cartesian path (`pipeline`).
     ///
     /// # Errors
     /// The pipeline's failure, named by the job field it is about where there is one.

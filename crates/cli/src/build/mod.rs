@@ -1,6 +1,6 @@
 //! From a parsed [`Job`] to a [`Request`] of the library's own objects, every value checked
-//! and every refusal naming the job field it is about: the arm ([`arm`]), the motion
-//! ([`path`]), the Cartesian stage's tolerances ([`cartesian`]), the motors ([`tracking`]).
+//! and every refusal naming the job field it is about: the arm (`arm`), the motion
+//! (`path`), the Cartesian stage's tolerances (`cartesian`), the motors (`tracking`).
 
 mod arm;
 mod cartesian;

@@ -1,7 +1,7 @@
 //! The thesis's pipeline as one call: a Cartesian path and an arm → knot points within the
 //! tolerances (knotpath-cartesian) → one spline per joint through them (knotpath-splines) →
 //! optionally, the splines tracked by stepper motors (knotpath-tracking, with the `tracking`
-//! feature) → one [`PipelinePlan`] with its [`PipelineReport`].
+//! feature) → one [`PlannedPath`] with its [`PipelineReport`].
 //!
 //! The report says what each stage achieved, measured rather than assumed: the knots'
 //! deviation bounds (at the midpoints and densely along the joint-space lines between the
@@ -46,7 +46,7 @@ pub use ends::{
 pub use error::{PipelineError, Quantity, RefinementLimit};
 pub use grading::GRADING_RATIO;
 pub use limits::LIMIT_SLACK;
-pub use report::{JointSummary, PipelinePlan, PipelineReport};
+pub use report::{JointSummary, PipelineReport, PlannedPath};
 pub use spline::{JointSpline, SplineChoice};
 
 use knotpath_cartesian::{
@@ -234,7 +234,7 @@ where
     /// [`PipelineError`]: the stage that failed, with its own error; with
     /// [`OutputChecks::Enforce`] also a tolerance that cannot be met within the caps, a path
     /// through or near a singularity, or a spline beyond a joint's limits.
-    pub fn plan(&self) -> Result<PipelinePlan<A::Joints>, PipelineError> {
+    pub fn plan(&self) -> Result<PlannedPath<A::Joints>, PipelineError> {
         let least = match self.checks {
             OutputChecks::Enforce => MIN_ENFORCED_CHECK_SAMPLES,
             OutputChecks::Report => 1,
@@ -411,7 +411,7 @@ where
             path_samples: motion.samples,
             joints: summaries,
         };
-        Ok(PipelinePlan {
+        Ok(PlannedPath {
             knots,
             approximation: cartesian,
             // The one refusal is no joint at all.

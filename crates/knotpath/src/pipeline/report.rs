@@ -15,7 +15,7 @@ use super::{JointSpline, OutputChecks, SplineChoice};
 /// A planned trajectory: the knots, one spline per joint through them, and (with motors) its
 /// tracking.
 #[derive(Debug, Clone)]
-pub struct PipelinePlan<J> {
+pub struct PlannedPath<J> {
     /// The knots the splines pass through (time, the path's pose, the joint vector).
     pub knots: Vec<Knot<J>>,
     /// The Cartesian stage's own report (segments, lines, polygon sides, deviations, the
@@ -32,7 +32,7 @@ pub struct PipelinePlan<J> {
     pub tracking: Option<Tracking>,
 }
 
-impl<J: AsRef<[f64]>> PipelinePlan<J> {
+impl<J: AsRef<[f64]>> PlannedPath<J> {
     /// The knot times, s.
     #[must_use]
     pub fn times(&self) -> Vec<f64> {
