@@ -4,15 +4,8 @@
 #![cfg(feature = "serde")]
 
 use knotpath_avoidance::{Mode, ModeChoice, Settings, Sphere, paper};
+use knotpath_testkit::round_trip;
 use nalgebra::Point3;
-
-fn round_trip<T>(value: &T) -> T
-where
-    T: serde::Serialize + serde::de::DeserializeOwned,
-{
-    let text = serde_json::to_string(value).expect("serializes");
-    serde_json::from_str(&text).expect("deserializes its own output")
-}
 
 #[test]
 fn plain_data_round_trips() {

@@ -6,14 +6,7 @@ use knotpath_cartesian::thesis::{THESIS_SEGMENTATION, THESIS_TOLERANCES, thesis_
 use knotpath_cartesian::{
     KnotCheck, KnotSearch, Segmentation, SegmentationTolerances, Settings, Tolerances,
 };
-
-fn round_trip<T>(value: &T) -> T
-where
-    T: serde::Serialize + serde::de::DeserializeOwned,
-{
-    let text = serde_json::to_string(value).expect("serializes");
-    serde_json::from_str(&text).expect("deserializes its own output")
-}
+use knotpath_testkit::round_trip;
 
 #[test]
 fn plain_data_round_trips() {

@@ -49,52 +49,70 @@ impl fmt::Display for FieldError {
 
 impl std::error::Error for FieldError {}
 
-/// A finite number.
-pub(crate) fn finite(field: &str, value: f64) -> Result<f64, FieldError> {
-    if value.is_finite() {
+/// `value` if it is `fine`, else the refusal of `field`: "must be `must`, got `value`".
+fn accept(field: &str, value: f64, fine: bool, must: impl fmt::Display) -> Result<f64, FieldError> {
+    if fine {
         Ok(value)
     } else {
         Err(FieldError::new(
             field,
-            format!("must be a finite number, got {value}"),
+            format!("must be {must}, got {value}"),
         ))
     }
+}
+
+/// `given` items of one list for `expected` of another (their plurals and singulars in
+/// `what` and `per`), or the refusal of `field`: "3 times for 4 points: one time per point".
+pub(crate) fn one_per(
+    field: &str,
+    given: usize,
+    (what, one): (&str, &str),
+    expected: usize,
+    (per, each): (&str, &str),
+) -> Result<(), FieldError> {
+    if given == expected {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("{given} {what} for {expected} {per}: one {one} per {each}"),
+        ))
+    }
+}
+
+/// A finite number.
+pub(crate) fn finite(field: &str, value: f64) -> Result<f64, FieldError> {
+    accept(field, value, value.is_finite(), "a finite number")
 }
 
 /// A finite number above zero.
 pub(crate) fn positive(field: &str, value: f64) -> Result<f64, FieldError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(FieldError::new(
-            field,
-            format!("must be a finite number above 0, got {value}"),
-        ))
-    }
+    accept(
+        field,
+        value,
+        value.is_finite() && value > 0.0,
+        "a finite number above 0",
+    )
 }
 
 /// A coordinate: finite, at most [`MAX_LENGTH`] in size.
 pub(crate) fn coordinate(field: &str, value: f64) -> Result<f64, FieldError> {
-    if value.is_finite() && value.abs() <= MAX_LENGTH {
-        Ok(value)
-    } else {
-        Err(FieldError::new(
-            field,
-            format!("must be a finite number of metres, at most {MAX_LENGTH} in size, got {value}"),
-        ))
-    }
+    accept(
+        field,
+        value,
+        value.is_finite() && value.abs() <= MAX_LENGTH,
+        format_args!("a finite number of metres, at most {MAX_LENGTH} in size"),
+    )
 }
 
 /// A length: above zero and at most [`MAX_LENGTH`].
 pub(crate) fn length(field: &str, value: f64) -> Result<f64, FieldError> {
-    if value.is_finite() && value > 0.0 && value <= MAX_LENGTH {
-        Ok(value)
-    } else {
-        Err(FieldError::new(
-            field,
-            format!("must be a length above 0 and at most {MAX_LENGTH} m, got {value}"),
-        ))
-    }
+    accept(
+        field,
+        value,
+        value.is_finite() && value > 0.0 && value <= MAX_LENGTH,
+        format_args!("a length above 0 and at most {MAX_LENGTH} m"),
+    )
 }
 
 /// A point of three coordinates.
@@ -107,26 +125,22 @@ pub(crate) fn point(field: &str, p: &Exactly<f64, 3>) -> Result<Point3<f64>, Fie
 
 /// An instant: finite, at most [`MAX_TIME`] in size.
 pub(crate) fn instant(field: &str, value: f64) -> Result<f64, FieldError> {
-    if value.is_finite() && value.abs() <= MAX_TIME {
-        Ok(value)
-    } else {
-        Err(FieldError::new(
-            field,
-            format!("must be a finite time, at most {MAX_TIME} s in size, got {value}"),
-        ))
-    }
+    accept(
+        field,
+        value,
+        value.is_finite() && value.abs() <= MAX_TIME,
+        format_args!("a finite time, at most {MAX_TIME} s in size"),
+    )
 }
 
 /// A duration: from [`MIN_INTERVAL`] to [`MAX_TIME`].
 pub(crate) fn duration(field: &str, value: f64) -> Result<f64, FieldError> {
-    if value.is_finite() && (MIN_INTERVAL..=MAX_TIME).contains(&value) {
-        Ok(value)
-    } else {
-        Err(FieldError::new(
-            field,
-            format!("must be a duration from {MIN_INTERVAL} to {MAX_TIME} s, got {value}"),
-        ))
-    }
+    accept(
+        field,
+        value,
+        value.is_finite() && (MIN_INTERVAL..=MAX_TIME).contains(&value),
+        format_args!("a duration from {MIN_INTERVAL} to {MAX_TIME} s"),
+    )
 }
 
 /// Times that increase by at least [`MIN_INTERVAL`], each an [`instant`].

@@ -6,6 +6,8 @@
 //! Also: the quartic methods' knots graded out of the recursion's unstable band, the
 //! tolerance that cannot be met, and the path through a singularity.
 
+mod common;
+
 use knotpath::cartesian::thesis::{
     THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
 };
@@ -17,7 +19,7 @@ use knotpath::pipeline::{
     EndStates, GRADING_RATIO, OutputChecks, Pipeline, PipelineError, PlannedPath, Quantity,
     RefinementLimit, SplineChoice,
 };
-use knotpath::profiles::{Endpoint, Polynomial, Profile, Trapezoidal};
+use knotpath::profiles::{Polynomial, Profile, Trapezoidal};
 use knotpath::splines::POSITION_GROWTH_RATIO_THRESHOLD;
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -579,19 +581,7 @@ fn a_line_through_the_wrist_singularity_is_refused() {
 #[test]
 fn splines_that_leave_the_tolerance_are_refined_until_they_hold_it() {
     let arm = Planar2R::new(0.25, 0.25).expect("valid");
-    let x = Polynomial::cubic(
-        0.0,
-        2.0,
-        Endpoint::new(0.35, -0.3),
-        Endpoint::new(0.0, -0.1),
-    )
-    .expect("valid law");
-    let path = GraphCurve::planar(
-        x,
-        knotpath::cartesian::affine(0.5, 0.1),
-        UnitQuaternion::identity(),
-    )
-    .expect("valid path");
+    let path = common::moving_line();
     let tolerance = tolerances(1e-4, 1.0);
     for method in METHODS {
         let request = Pipeline::new(&arm, Elbow::Down, &path, tolerance)

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::close;
+use common::{close, moving_line};
 use knotpath::cartesian::{
     CartesianError, CartesianPath, GraphCurve, ParametricPath, PathState, Settings, Tolerances,
     affine,
@@ -25,19 +25,6 @@ use nalgebra::{Matrix2, Point3, UnitQuaternion, Vector2, Vector3};
 use proptest::prelude::*;
 
 const L: f64 = 0.25;
-
-/// A 2R line whose X law leaves and arrives moving: X from 0.35 to 0.0 m in 2 s with end
-/// velocities −0.3 and −0.1 m/s, on Y = 0.5 X + 0.1 (0.445 m and 0.1 m from the base).
-fn moving_line() -> impl CartesianPath {
-    let x = Polynomial::cubic(
-        0.0,
-        2.0,
-        Endpoint::new(0.35, -0.3),
-        Endpoint::new(0.0, -0.1),
-    )
-    .expect("valid law");
-    GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid path")
-}
 
 /// The 2R's joint velocity and acceleration for a tip velocity v and acceleration a at
 /// joints q, by hand: v = J q', a = J q'' + b(q, q') with

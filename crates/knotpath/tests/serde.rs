@@ -5,14 +5,7 @@ use knotpath::cartesian::Settings;
 use knotpath::cartesian::thesis::{THESIS_TOLERANCES, thesis_settings};
 use knotpath::pipeline::{EndStates, OutputChecks, SplineChoice};
 use knotpath::splines::EndState;
-
-fn round_trip<T>(value: &T) -> T
-where
-    T: serde::Serialize + serde::de::DeserializeOwned,
-{
-    let text = serde_json::to_string(value).expect("serializes");
-    serde_json::from_str(&text).expect("deserializes its own output")
-}
+use knotpath_testkit::round_trip;
 
 #[test]
 fn the_pipeline_choices_are_spelled_as_in_the_job_file() {

@@ -76,13 +76,7 @@ impl Cycloid {
 }
 
 impl Profile for Cycloid {
-    fn start_time(&self) -> f64 {
-        self.t0
-    }
-
-    fn end_time(&self) -> f64 {
-        self.tf
-    }
+    crate::profile::stored_interval!();
 
     fn state(&self, t: f64) -> State {
         let [_, a1, a2, w, _] = self.absolute;

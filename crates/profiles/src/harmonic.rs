@@ -80,13 +80,7 @@ impl Harmonic {
 }
 
 impl Profile for Harmonic {
-    fn start_time(&self) -> f64 {
-        self.t0
-    }
-
-    fn end_time(&self) -> f64 {
-        self.tf
-    }
+    crate::profile::stored_interval!();
 
     fn state(&self, t: f64) -> State {
         let [a0, _, w, _] = self.absolute;

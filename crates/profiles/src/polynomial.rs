@@ -341,13 +341,7 @@ fn second_order_horner<const L: usize>(
 }
 
 impl Profile for Polynomial {
-    fn start_time(&self) -> f64 {
-        self.t0
-    }
-
-    fn end_time(&self) -> f64 {
-        self.tf
-    }
+    crate::profile::stored_interval!();
 
     #[inline]
     fn state(&self, t: f64) -> State {

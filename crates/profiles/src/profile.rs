@@ -89,41 +89,46 @@ pub trait Profile {
     }
 }
 
-impl<P: Profile + ?Sized> Profile for &P {
-    fn start_time(&self) -> f64 {
-        (**self).start_time()
-    }
-    fn end_time(&self) -> f64 {
-        (**self).end_time()
-    }
-    fn state(&self, t: f64) -> State {
-        (**self).state(t)
-    }
-    fn position(&self, t: f64) -> f64 {
-        (**self).position(t)
-    }
-    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
-        (**self).sample_positions(times, out);
-    }
+/// `impl Profile` for each pointer type given, over `P: Profile + ?Sized`, forwarding every
+/// method (so that a law's own `position` and `sample_positions` are kept).
+macro_rules! forward_profile {
+    ($($pointer:ty),*) => {$(
+        impl<P: Profile + ?Sized> Profile for $pointer {
+            fn start_time(&self) -> f64 {
+                (**self).start_time()
+            }
+            fn end_time(&self) -> f64 {
+                (**self).end_time()
+            }
+            fn state(&self, t: f64) -> State {
+                (**self).state(t)
+            }
+            fn position(&self, t: f64) -> f64 {
+                (**self).position(t)
+            }
+            fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
+                (**self).sample_positions(times, out);
+            }
+        }
+    )*};
 }
 
-impl<P: Profile + ?Sized> Profile for Box<P> {
-    fn start_time(&self) -> f64 {
-        (**self).start_time()
-    }
-    fn end_time(&self) -> f64 {
-        (**self).end_time()
-    }
-    fn state(&self, t: f64) -> State {
-        (**self).state(t)
-    }
-    fn position(&self, t: f64) -> f64 {
-        (**self).position(t)
-    }
-    fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
-        (**self).sample_positions(times, out);
-    }
+forward_profile!(&P, Box<P>);
+
+/// [`Profile::start_time`] and [`Profile::end_time`] of a law that keeps its interval in
+/// fields `t0` and `tf`.
+macro_rules! stored_interval {
+    () => {
+        fn start_time(&self) -> f64 {
+            self.t0
+        }
+
+        fn end_time(&self) -> f64 {
+            self.tf
+        }
+    };
 }
+pub(crate) use stored_interval;
 
 /// Time since `t0`, with `t` first clamped to `[t0, tf]` (the hold-the-end-state rule).
 ///

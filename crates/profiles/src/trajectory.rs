@@ -321,17 +321,7 @@ impl Trajectory<Polynomial> {
         q0: &[f64],
         qf: &[f64],
     ) -> Result<Self, ProfileError> {
-        check_ends(q0, qf)?;
-        let joints = q0
-            .iter()
-            .zip(qf)
-            .map(|(&a, &b)| Polynomial::rest_to_rest_cubic(t0, tf, a, b))
-            .collect::<Result<_, _>>()?;
-        Ok(Self {
-            joints,
-            start: t0,
-            end: tf,
-        })
+        Self::joint_by_joint(t0, tf, q0, qf, Polynomial::rest_to_rest_cubic)
     }
 
     /// Rest-to-rest quintics ([`Polynomial::rest_to_rest_quintic`]: zero velocity and
@@ -345,11 +335,22 @@ impl Trajectory<Polynomial> {
         q0: &[f64],
         qf: &[f64],
     ) -> Result<Self, ProfileError> {
+        Self::joint_by_joint(t0, tf, q0, qf, Polynomial::rest_to_rest_quintic)
+    }
+
+    /// One law per joint from `q0[j]` to `qf[j]`, every joint over [t0, tf].
+    fn joint_by_joint(
+        t0: f64,
+        tf: f64,
+        q0: &[f64],
+        qf: &[f64],
+        law: impl Fn(f64, f64, f64, f64) -> Result<Polynomial, ProfileError>,
+    ) -> Result<Self, ProfileError> {
         check_ends(q0, qf)?;
         let joints = q0
             .iter()
             .zip(qf)
-            .map(|(&a, &b)| Polynomial::rest_to_rest_quintic(t0, tf, a, b))
+            .map(|(&a, &b)| law(t0, tf, a, b))
             .collect::<Result<_, _>>()?;
         Ok(Self {
             joints,

@@ -181,13 +181,7 @@ impl Trapezoidal {
 }
 
 impl Profile for Trapezoidal {
-    fn start_time(&self) -> f64 {
-        self.t0
-    }
-
-    fn end_time(&self) -> f64 {
-        self.tf
-    }
+    crate::profile::stored_interval!();
 
     fn state(&self, t: f64) -> State {
         let tau = local_time(t, self.t0, self.tf);

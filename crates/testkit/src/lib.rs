@@ -152,6 +152,20 @@ pub fn rotation_angle(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> f64 {
     sine.atan2(((trace - 1.0) / 2.0).clamp(-1.0, 1.0))
 }
 
+/// `value` written as JSON and read back (feature `serde`): what a serde round trip gives.
+///
+/// # Panics
+/// If `value` does not serialize, or its own JSON does not deserialize (the test fails).
+#[cfg(feature = "serde")]
+#[must_use]
+pub fn round_trip<T>(value: &T) -> T
+where
+    T: serde::Serialize + serde::de::DeserializeOwned,
+{
+    let text = serde_json::to_string(value).expect("serializes");
+    serde_json::from_str(&text).expect("deserializes its own output")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,15 +3,8 @@
 //! round-trip and take their defaults.
 #![cfg(feature = "serde")]
 
+use knotpath_testkit::round_trip;
 use knotpath_tracking::{MotorParameters, MotorStart, StepperMotor, TrackingSettings, table_iv};
-
-fn round_trip<T>(value: &T) -> T
-where
-    T: serde::Serialize + serde::de::DeserializeOwned,
-{
-    let text = serde_json::to_string(value).expect("serializes");
-    serde_json::from_str(&text).expect("deserializes its own output")
-}
 
 #[test]
 fn motors_round_trip() {

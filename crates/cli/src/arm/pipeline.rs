@@ -29,39 +29,32 @@ where
     if let Some((motors, settings)) = tracking {
         pipeline = pipeline.motors(motors, *settings);
     }
-    let plan = pipeline.plan().map_err(|e| match e {
-        // The path, not the planner: the arm cannot follow it between the instants the
-        // reach check tried, or it stops where it must move.
-        PipelineError::Cartesian(
-            e @ (CartesianError::Kinematics { .. }
-            | CartesianError::JointJump { .. }
-            | CartesianError::Stationary { .. }
-            | CartesianError::NonFinitePath { .. }
-            | CartesianError::OffPlane { .. }),
-        ) => PlanError::Failure(PlanFailure {
-            stage: "the knot placement",
-            field: Some("path"),
-            message: e.to_string(),
-        }),
-        // The path itself, found between the instants the check tries.
-        e @ PipelineError::NearSingularity { .. } => PlanError::Failure(PlanFailure {
-            stage: "the pipeline",
-            field: Some("path"),
-            message: e.to_string(),
-        }),
-        e @ PipelineError::Cartesian(
-            CartesianError::TooManyKnots { .. } | CartesianError::KnotCapReached { .. },
-        ) => PlanError::Failure(PlanFailure {
-            stage: "the pipeline",
-            field: Some("tolerances.max_knots"),
-            message: e.to_string(),
-        }),
-        e @ PipelineError::ToleranceNotMet { .. } => PlanError::Failure(PlanFailure {
-            stage: "the pipeline",
-            field: Some("tolerances"),
-            message: e.to_string(),
-        }),
-        e => failure("the pipeline", e),
+    let plan = pipeline.plan().map_err(|e| {
+        let on = |stage, field| {
+            PlanError::Failure(PlanFailure {
+                stage,
+                field: Some(field),
+                message: e.to_string(),
+            })
+        };
+        match &e {
+            // The path, not the planner: the arm cannot follow it between the instants the
+            // reach check tried, or it stops where it must move.
+            PipelineError::Cartesian(
+                CartesianError::Kinematics { .. }
+                | CartesianError::JointJump { .. }
+                | CartesianError::Stationary { .. }
+                | CartesianError::NonFinitePath { .. }
+                | CartesianError::OffPlane { .. },
+            ) => on("the knot placement", "path"),
+            // The path itself, found between the instants the check tries.
+            PipelineError::NearSingularity { .. } => on("the pipeline", "path"),
+            PipelineError::Cartesian(
+                CartesianError::TooManyKnots { .. } | CartesianError::KnotCapReached { .. },
+            ) => on("the pipeline", "tolerances.max_knots"),
+            PipelineError::ToleranceNotMet { .. } => on("the pipeline", "tolerances"),
+            _ => failure("the pipeline", e),
+        }
     })?;
     let knots = plan
         .knots

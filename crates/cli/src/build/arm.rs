@@ -36,6 +36,21 @@ macro_rules! with_job_limits {
 
 /// The arm; `configured` says whether the path needs a configuration (a Cartesian path) or
 /// must not be given one (joint waypoints, an `avoid` path).
+/// `[("l0", d.l0), …]`: the fields of a dimension table with their names.
+macro_rules! named {
+    ($d:ident; $($field:ident),*) => {
+        [$((stringify!($field), $d.$field)),*]
+    };
+}
+
+/// Each of `arm.dimensions`' values a coordinate ([`coordinate`]).
+fn coordinates(values: &[(&str, f64)]) -> Result<(), FieldError> {
+    for &(name, v) in values {
+        coordinate(&format!("arm.dimensions.{name}"), v)?;
+    }
+    Ok(())
+}
+
 pub(super) fn build_arm(spec: &ArmSpec, configured: bool) -> Result<BuiltArm, FieldError> {
     let model = spec.model();
     /// The configuration, required or refused.
@@ -71,17 +86,7 @@ pub(super) fn build_arm(spec: &ArmSpec, configured: bool) -> Result<BuiltArm, Fi
             let arm = match s.dimensions {
                 None => standard,
                 Some(d) => {
-                    for (name, v) in [
-                        ("l0", d.l0),
-                        ("l1", d.l1),
-                        ("l2", d.l2),
-                        ("l3", d.l3),
-                        ("l4", d.l4),
-                        ("d1", d.d1),
-                        ("d2", d.d2),
-                    ] {
-                        coordinate(&format!("arm.dimensions.{name}"), v)?;
-                    }
+                    coordinates(&named!(d; l0, l1, l2, l3, l4, d1, d2))?;
                     // Other lengths, the same joints: the PUMA 560's ranges and rates.
                     Puma560::new(d)
                         .and_then(|a| a.with_limits(six_limits(&standard)))
@@ -110,16 +115,7 @@ pub(super) fn build_arm(spec: &ArmSpec, configured: bool) -> Result<BuiltArm, Fi
             let dimensions = match s.dimensions {
                 None => Puma560DhDimensions::CLASSIC,
                 Some(d) => {
-                    for (name, v) in [
-                        ("d1", d.d1),
-                        ("a2", d.a2),
-                        ("d3", d.d3),
-                        ("a3", d.a3),
-                        ("d4", d.d4),
-                        ("d6", d.d6),
-                    ] {
-                        coordinate(&format!("arm.dimensions.{name}"), v)?;
-                    }
+                    coordinates(&named!(d; d1, a2, d3, a3, d4, d6))?;
                     d
                 }
             };

@@ -13,7 +13,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use crate::arm::BuiltArm;
 use crate::fields::{
     FieldError, MAX_LENGTH, MAX_TIME, MIN_INTERVAL, duration, finite, increasing, instant, length,
-    point,
+    one_per, point,
 };
 use crate::job::{
     AvoidSpec, CornersSpec, Exactly, JointsSpec, LawKind, LawSpec, LineSpec, ObstacleSpec,
@@ -99,16 +99,13 @@ pub(super) fn build_corners(spec: &CornersSpec) -> Result<Box<dyn CartesianPath>
         .enumerate()
         .map(|(i, p)| point(&format!("path.points[{i}]"), p))
         .collect::<Result<Vec<_>, _>>()?;
-    if spec.times.len() != spec.points.len() {
-        return Err(FieldError::new(
-            "path.times",
-            format!(
-                "{} times for {} points: one time per point",
-                spec.times.len(),
-                spec.points.len()
-            ),
-        ));
-    }
+    one_per(
+        "path.times",
+        spec.times.len(),
+        ("times", "time"),
+        spec.points.len(),
+        ("points", "point"),
+    )?;
     increasing("path.times", &spec.times)?;
     if spec.half_width.is_nan() || spec.half_width <= 0.0 || spec.half_width > MAX_TIME {
         return Err(FieldError::new(
@@ -170,16 +167,13 @@ pub(super) fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRe
             format!("needs at least 2 times, got {}", spec.times.len()),
         ));
     }
-    if spec.waypoints.len() != spec.times.len() {
-        return Err(FieldError::new(
-            "path.waypoints",
-            format!(
-                "{} waypoints for {} times: one waypoint per time",
-                spec.waypoints.len(),
-                spec.times.len()
-            ),
-        ));
-    }
+    one_per(
+        "path.waypoints",
+        spec.waypoints.len(),
+        ("waypoints", "waypoint"),
+        spec.times.len(),
+        ("times", "time"),
+    )?;
     increasing("path.times", &spec.times)?;
     for (i, waypoint) in spec.waypoints.iter().enumerate() {
         let field = format!("path.waypoints[{i}]");

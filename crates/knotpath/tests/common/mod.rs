@@ -4,7 +4,9 @@
 use std::f64::consts::PI;
 
 use knotpath::cartesian::Knot;
-use knotpath::profiles::{Polynomial, Profile};
+use knotpath::cartesian::{CartesianPath, GraphCurve, affine};
+use knotpath::nalgebra::UnitQuaternion;
+use knotpath::profiles::{Endpoint, Polynomial, Profile};
 pub use knotpath_testkit::{close, fmt, grid};
 
 /// Degrees per radian, for showing laws built in radians in the slides' degrees.
@@ -147,4 +149,17 @@ pub fn report(r: &knotpath::pipeline::PipelineReport) -> String {
         }
     }
     out
+}
+
+/// A 2R line whose X law leaves and arrives moving: X from 0.35 to 0.0 m in 2 s with end
+/// velocities −0.3 and −0.1 m/s, on Y = 0.5 X + 0.1 (0.445 m and 0.1 m from the base).
+pub fn moving_line() -> impl CartesianPath + Clone {
+    let x = Polynomial::cubic(
+        0.0,
+        2.0,
+        Endpoint::new(0.35, -0.3),
+        Endpoint::new(0.0, -0.1),
+    )
+    .expect("valid law");
+    GraphCurve::planar(x, affine(0.5, 0.1), UnitQuaternion::identity()).expect("valid path")
 }

@@ -172,13 +172,7 @@ fn clenshaw(c: &[f64], x: f64) -> f64 {
 }
 
 impl Profile for Chebyshev {
-    fn start_time(&self) -> f64 {
-        self.t0
-    }
-
-    fn end_time(&self) -> f64 {
-        self.tf
-    }
+    crate::profile::stored_interval!();
 
     fn state(&self, t: f64) -> State {
         let x = 2.0 * local_time(t, self.t0, self.tf) / (self.tf - self.t0) - 1.0;

@@ -162,13 +162,7 @@ impl Fourier {
 }
 
 impl Profile for Fourier {
-    fn start_time(&self) -> f64 {
-        self.t0
-    }
-
-    fn end_time(&self) -> f64 {
-        self.tf
-    }
+    crate::profile::stored_interval!();
 
     fn state(&self, t: f64) -> State {
         let w = TAU / (self.tf - self.t0);
