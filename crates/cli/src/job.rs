@@ -264,20 +264,67 @@ pub enum PathSpec {
     Avoid(AvoidSpec),
 }
 
-/// The values of `path.kind`, in the order of [`PathSpec`]'s variants.
-pub const PATH_KINDS: [&str; 5] = ["line", "corners", "thesis-cycloid", "joints", "avoid"];
+/// The kinds of motion a job may name: the one list of them (`path.kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PathKind {
+    /// `line`.
+    Line,
+    /// `corners`.
+    Corners,
+    /// `thesis-cycloid`.
+    ThesisCycloid,
+    /// `joints`.
+    Joints,
+    /// `avoid`.
+    Avoid,
+}
+
+impl PathKind {
+    /// Every kind, in the order of [`PATH_KINDS`].
+    pub const ALL: [Self; 5] = [
+        Self::Line,
+        Self::Corners,
+        Self::ThesisCycloid,
+        Self::Joints,
+        Self::Avoid,
+    ];
+
+    /// The kind's tag in a job (`path.kind`).
+    #[must_use]
+    pub const fn tag(self) -> &'static str {
+        match self {
+            Self::Line => "line",
+            Self::Corners => "corners",
+            Self::ThesisCycloid => "thesis-cycloid",
+            Self::Joints => "joints",
+            Self::Avoid => "avoid",
+        }
+    }
+}
+
+/// The values of `path.kind`, from [`PathKind::ALL`].
+pub const PATH_KINDS: [&str; 5] = {
+    let mut tags = [""; 5];
+    let mut i = 0;
+    while i < 5 {
+        tags[i] = PathKind::ALL[i].tag();
+        i += 1;
+    }
+    tags
+};
 
 impl PathSpec {
     /// The kind's tag in a job (`path.kind`).
     #[must_use]
     pub fn kind(&self) -> &'static str {
-        PATH_KINDS[match self {
-            Self::Line(_) => 0,
-            Self::Corners(_) => 1,
-            Self::ThesisCycloid(_) => 2,
-            Self::Joints(_) => 3,
-            Self::Avoid(_) => 4,
-        }]
+        match self {
+            Self::Line(_) => PathKind::Line,
+            Self::Corners(_) => PathKind::Corners,
+            Self::ThesisCycloid(_) => PathKind::ThesisCycloid,
+            Self::Joints(_) => PathKind::Joints,
+            Self::Avoid(_) => PathKind::Avoid,
+        }
+        .tag()
     }
 }
 

@@ -9,7 +9,7 @@ use serde::de::IntoDeserializer;
 use toml::Spanned;
 use toml::de::{DeString, DeTable, DeValue};
 
-use crate::job::{ARM_MODELS, ArmModel, ArmSpec, Job, JobRest, PATH_KINDS, PathSpec};
+use crate::job::{ARM_MODELS, ArmModel, ArmSpec, Job, JobRest, PATH_KINDS, PathKind, PathSpec};
 
 /// Where in the job text something is: 1-based line and column (in characters).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -96,13 +96,12 @@ pub fn parse_job(text: &str) -> Result<Job, ParseError> {
         ArmModel::Puma560Dh => ArmSpec::Puma560Dh(deserialize(text, "arm", arm.body)?),
         ArmModel::Sir1 => ArmSpec::Sir1(deserialize(text, "arm", arm.body)?),
     };
-    // The index of the kind in PATH_KINDS, which lists PathSpec's variants in order.
-    let path = match path.tag {
-        0 => PathSpec::Line(deserialize(text, "path", path.body)?),
-        1 => PathSpec::Corners(deserialize(text, "path", path.body)?),
-        2 => PathSpec::ThesisCycloid(deserialize(text, "path", path.body)?),
-        3 => PathSpec::Joints(deserialize(text, "path", path.body)?),
-        _ => PathSpec::Avoid(deserialize(text, "path", path.body)?),
+    let path = match PathKind::ALL[path.tag] {
+        PathKind::Line => PathSpec::Line(deserialize(text, "path", path.body)?),
+        PathKind::Corners => PathSpec::Corners(deserialize(text, "path", path.body)?),
+        PathKind::ThesisCycloid => PathSpec::ThesisCycloid(deserialize(text, "path", path.body)?),
+        PathKind::Joints => PathSpec::Joints(deserialize(text, "path", path.body)?),
+        PathKind::Avoid => PathSpec::Avoid(deserialize(text, "path", path.body)?),
     };
     Ok(Job {
         name: rest.name,

@@ -1,9 +1,7 @@
 //! `[tolerances]` and `[spline]` → how a Cartesian path is approximated and checked.
 
-use knotpath::cartesian::thesis::{THESIS_SEGMENTATION, THESIS_TOLERANCES};
-use knotpath::cartesian::{
-    CartesianPath, Segmentation, SegmentationTolerances, Settings, Tolerances,
-};
+use knotpath::cartesian::thesis::THESIS_TOLERANCES;
+use knotpath::cartesian::{CartesianPath, Segmentation, Settings, Tolerances};
 use knotpath::pipeline::{
     EndStates, MIN_ENFORCED_CHECK_SAMPLES, OutputChecks, SPLINE_CHECK_SAMPLES, SplineChoice,
 };
@@ -85,29 +83,23 @@ fn tolerances(spec: &ToleranceSpec) -> Result<(Tolerances, Settings), FieldError
             spec.orientation.unwrap_or(DEFAULT_ORIENTATION_TOLERANCE),
         )?,
     );
-    let segmentation = SegmentationTolerances {
-        curvature: positive(
-            "tolerances.curvature",
-            spec.curvature.unwrap_or(THESIS_SEGMENTATION.curvature),
-        )?,
-        polygon_area: positive(
-            "tolerances.polygon_area",
-            spec.polygon_area
-                .unwrap_or(THESIS_SEGMENTATION.polygon_area),
-        )?,
-        angle: positive(
-            "tolerances.angle",
-            spec.angle.unwrap_or(THESIS_SEGMENTATION.angle),
-        )?,
+    // Left out, each is derived from the path's own length (`Segmentation`'s defaults).
+    let given = |field, value: Option<f64>| value.map(|v| positive(field, v)).transpose();
+    let segmentation = Segmentation {
+        curvature: given("tolerances.curvature", spec.curvature)?,
+        polygon_area: given("tolerances.polygon_area", spec.polygon_area)?,
+        angle: given("tolerances.angle", spec.angle)?,
     };
-    if segmentation.polygon_area >= 1.0 {
+    if let Some(area) = segmentation.polygon_area
+        && area >= 1.0
+    {
         return Err(FieldError::new(
             "tolerances.polygon_area",
-            format!("must be below 1, got {}", segmentation.polygon_area),
+            format!("must be below 1, got {area}"),
         ));
     }
     let mut settings = Settings {
-        segmentation: Segmentation::given(segmentation),
+        segmentation,
         ..Settings::default()
     };
     if let Some(max) = spec.max_knots {
