@@ -244,3 +244,66 @@ fn a_fixed_curvature_tolerance_is_not_scale_free() {
     };
     assert_ne!(segments(1e-3), segments(10.0));
 }
+
+/// The thesis's case with the derived segmentation instead of its stated values (ε1 = 50 m⁻¹,
+/// E = 0.01, ε2 = 0.01 rad, chosen for its 8 mm arch): the derived ε1 = 0.4 / L and
+/// ε2 = θ*/12 = π/(26·12) come out at 50.01 m⁻¹ and 0.01007 rad, and the plan is the thesis
+/// values' own: the same segments, lines, knot times and joint angles (docs/cartesian.md and
+/// docs/cli.md state this).
+#[test]
+fn the_thesis_case_derives_its_own_values() {
+    use knotpath_cartesian::ThesisCycloid;
+    use knotpath_cartesian::thesis::{
+        THESIS_CONFIGURATION, THESIS_TOLERANCES, thesis_arm, thesis_settings,
+    };
+    let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
+    let derived = approximate(
+        &arm,
+        THESIS_CONFIGURATION,
+        &path,
+        &THESIS_TOLERANCES,
+        &Settings::default(),
+    )
+    .expect("derived");
+    let stated = approximate(
+        &arm,
+        THESIS_CONFIGURATION,
+        &path,
+        &THESIS_TOLERANCES,
+        &thesis_settings(),
+    )
+    .expect("stated");
+    let values = derived.report.segmentation.expect("segmented");
+    // L by the test's own sum of chords, 10,000 steps (the library takes 256).
+    let (t0, tf) = (path.start_time(), path.end_time());
+    let length: f64 = (0..10_000)
+        .map(|k| {
+            let t = |i: usize| t0 + (tf - t0) * i as f64 / 10_000.0;
+            (path.position(t(k + 1)) - path.position(t(k))).norm()
+        })
+        .sum();
+    close(values.curvature, 0.4 / length, 1e-4 * values.curvature);
+    assert!(
+        (values.curvature - 50.0).abs() < 0.05,
+        "{}",
+        values.curvature
+    );
+    close(values.polygon_area, 0.01, 1e-15);
+    close(values.angle, std::f64::consts::PI / 26.0 / 12.0, 1e-15);
+    let r = (&derived.report, &stated.report);
+    assert_eq!(r.0.segments.len(), 2);
+    assert_eq!(r.0.lines.len(), 13);
+    assert_eq!(derived.knots.len(), 33);
+    let ends = |s: &[knotpath_cartesian::PathSegment]| -> Vec<(f64, f64)> {
+        s.iter().map(|s| (s.start, s.end)).collect()
+    };
+    assert_eq!(ends(&r.0.segments), ends(&r.1.segments));
+    let lines = |l: &[knotpath_cartesian::LineSegment]| -> Vec<(f64, f64)> {
+        l.iter().map(|l| (l.start, l.end)).collect()
+    };
+    assert_eq!(lines(&r.0.lines), lines(&r.1.lines));
+    assert_eq!(derived.times(), stated.times());
+    for (a, b) in derived.knots.iter().zip(&stated.knots) {
+        assert_eq!(a.joints, b.joints);
+    }
+}

@@ -53,6 +53,45 @@ impl<'de, T: Deserialize<'de> + Copy + Default, const N: usize> Deserialize<'de>
     }
 }
 
+/// An enum of the values a job's tag may take (`arm.model`, `path.kind`): the variants, their
+/// tags, `ALL` and `tag()`, `Display` as the tag, and the const list of the tags.
+macro_rules! tags {
+    (
+        $(#[$meta:meta])*
+        $name:ident, $list:ident = $list_doc:literal, {
+            $($(#[$variant_meta:meta])* $variant:ident = $tag:literal,)*
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum $name {
+            $($(#[$variant_meta])* $variant,)*
+        }
+
+        impl $name {
+            /// Every value, in the order of the list of tags.
+            pub const ALL: [Self; [$($tag),*].len()] = [$(Self::$variant),*];
+
+            /// The value's tag in a job.
+            #[must_use]
+            pub const fn tag(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $tag,)*
+                }
+            }
+        }
+
+        impl fmt::Display for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.tag())
+            }
+        }
+
+        #[doc = $list_doc]
+        pub const $list: [&str; [$($tag),*].len()] = [$($tag),*];
+    };
+}
+
 /// A whole job: the arm, what it should do, and how to plan and export it.
 ///
 /// `arm` and `path` are tables tagged by `model` and `kind`; [`parse_job`](crate::parse_job)
@@ -108,51 +147,19 @@ pub enum ArmSpec {
     Sir1(Sir1Spec),
 }
 
-/// The arm models a job may name: the one list of them (`arm.model`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ArmModel {
-    /// `planar-2r`.
-    Planar2R,
-    /// `puma560`.
-    Puma560,
-    /// `puma560-dh`.
-    Puma560Dh,
-    /// `sir1`.
-    Sir1,
-}
-
-impl ArmModel {
-    /// Every model, in the order of [`ARM_MODELS`].
-    pub const ALL: [Self; 4] = [Self::Planar2R, Self::Puma560, Self::Puma560Dh, Self::Sir1];
-
-    /// The model's tag in a job (`arm.model`).
-    #[must_use]
-    pub const fn tag(self) -> &'static str {
-        match self {
-            Self::Planar2R => "planar-2r",
-            Self::Puma560 => "puma560",
-            Self::Puma560Dh => "puma560-dh",
-            Self::Sir1 => "sir1",
-        }
+tags! {
+    /// The arm models a job may name: the one list of them (`arm.model`).
+    ArmModel, ARM_MODELS = "The values of `arm.model`, from [`ArmModel::ALL`].", {
+        /// `planar-2r`.
+        Planar2R = "planar-2r",
+        /// `puma560`.
+        Puma560 = "puma560",
+        /// `puma560-dh`.
+        Puma560Dh = "puma560-dh",
+        /// `sir1`.
+        Sir1 = "sir1",
     }
 }
-
-impl fmt::Display for ArmModel {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.tag())
-    }
-}
-
-/// The values of `arm.model`, from [`ArmModel::ALL`].
-pub const ARM_MODELS: [&str; 4] = {
-    let mut tags = [""; 4];
-    let mut i = 0;
-    while i < 4 {
-        tags[i] = ArmModel::ALL[i].tag();
-        i += 1;
-    }
-    tags
-};
 
 impl ArmSpec {
     /// The model.
@@ -264,54 +271,21 @@ pub enum PathSpec {
     Avoid(AvoidSpec),
 }
 
-/// The kinds of motion a job may name: the one list of them (`path.kind`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum PathKind {
-    /// `line`.
-    Line,
-    /// `corners`.
-    Corners,
-    /// `thesis-cycloid`.
-    ThesisCycloid,
-    /// `joints`.
-    Joints,
-    /// `avoid`.
-    Avoid,
-}
-
-impl PathKind {
-    /// Every kind, in the order of [`PATH_KINDS`].
-    pub const ALL: [Self; 5] = [
-        Self::Line,
-        Self::Corners,
-        Self::ThesisCycloid,
-        Self::Joints,
-        Self::Avoid,
-    ];
-
-    /// The kind's tag in a job (`path.kind`).
-    #[must_use]
-    pub const fn tag(self) -> &'static str {
-        match self {
-            Self::Line => "line",
-            Self::Corners => "corners",
-            Self::ThesisCycloid => "thesis-cycloid",
-            Self::Joints => "joints",
-            Self::Avoid => "avoid",
-        }
+tags! {
+    /// The kinds of motion a job may name: the one list of them (`path.kind`).
+    PathKind, PATH_KINDS = "The values of `path.kind`, from [`PathKind::ALL`].", {
+        /// `line`.
+        Line = "line",
+        /// `corners`.
+        Corners = "corners",
+        /// `thesis-cycloid`.
+        ThesisCycloid = "thesis-cycloid",
+        /// `joints`.
+        Joints = "joints",
+        /// `avoid`.
+        Avoid = "avoid",
     }
 }
-
-/// The values of `path.kind`, from [`PathKind::ALL`].
-pub const PATH_KINDS: [&str; 5] = {
-    let mut tags = [""; 5];
-    let mut i = 0;
-    while i < 5 {
-        tags[i] = PathKind::ALL[i].tag();
-        i += 1;
-    }
-    tags
-};
 
 impl PathSpec {
     /// The kind's tag in a job (`path.kind`).
