@@ -1,0 +1,490 @@
+//! [`time_optimal`]: the whole time scaling, from a path and limits to a [`TimeScaling`].
+
+use std::sync::Arc;
+
+use knotpath_profiles::{Limits, Profile, State, Trajectory};
+
+use crate::bound::Bound;
+use crate::check::{Checked, Excess, Worst, check_stages, check_times, grid_jerk};
+use crate::error::{TimingError, non_negative, other_path, positive};
+use crate::law::{Smoothing, TimeLaw};
+use crate::options::{MAX_GRID_POINTS, SpeedLimit, TimingOptions};
+use crate::path::GridPath;
+use crate::reachability::{self, GridLaw};
+use crate::retimed::{Retimed, path_time};
+
+/// The most instants per stage the check may ask for.
+pub const MAX_CHECK_SAMPLES: usize = 1000;
+
+/// Smoothing rounds that widen the window before the law is stretched instead.
+const WINDOW_ROUNDS: usize = 6;
+
+/// A path's time-optimal time law, how it was found and what it gives.
+///
+/// [`apply`](Self::apply) turns the path into a trajectory in time; [`path_time`](Self::path_time)
+/// gives the path's own time τ(t) at which that trajectory is, for comparing it with the
+/// path at the same path parameter.
+#[derive(Debug, Clone)]
+pub struct TimeScaling {
+    law: Arc<TimeLaw>,
+    start: f64,
+    span: f64,
+    joints: usize,
+    report: TimingReport,
+}
+
+/// What a time scaling found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimingReport {
+    /// The duration of the time law, s (smoothing included).
+    pub duration: f64,
+    /// The duration of the time-optimal grid law, before any smoothing, s.
+    pub optimal_duration: f64,
+    /// The grid s₀ … s_N.
+    pub grid: Vec<f64>,
+    /// Per stage [sᵢ, sᵢ₊₁], the limit that bounds its path acceleration (for a braking
+    /// stage, the limit ahead that it brakes for).
+    pub active: Vec<Bound>,
+    /// Refinement rounds done (0: the first solution met every limit at every checked
+    /// instant).
+    pub rounds: usize,
+    /// The largest value over limit at the checked instants of the result (`None` when
+    /// nothing was checked).
+    pub worst: Option<Excess>,
+    /// The result's jerk.
+    pub jerk: JerkReport,
+}
+
+/// The jerk of a time-scaled path, per joint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JerkReport {
+    /// The peak |q⃛ⱼ| at the checked instants, rad/s³ (inside the stages, for the grid law).
+    pub peak: Vec<f64>,
+    /// The largest step of q̈ⱼ, rad/s²: the grid law's path acceleration steps at the grid
+    /// points, so its jerk there is unbounded (0 for a smoothed law, whose q̈ is continuous).
+    pub acceleration_steps: Vec<f64>,
+    /// The smoothing that bounds the jerk, when a jerk limit was given.
+    pub smoothing: Option<Smoothing>,
+}
+
+impl TimeScaling {
+    /// The time law s(t), t from 0.
+    #[must_use]
+    pub fn law(&self) -> &TimeLaw {
+        &self.law
+    }
+
+    /// What the scaling found.
+    #[must_use]
+    pub fn report(&self) -> &TimingReport {
+        &self.report
+    }
+
+    /// The duration, s.
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.report.duration
+    }
+
+    /// The start time: the path's own start τ₀, s.
+    #[must_use]
+    pub fn start_time(&self) -> f64 {
+        self.start
+    }
+
+    /// The end time τ₀ + duration, s.
+    #[must_use]
+    pub fn end_time(&self) -> f64 {
+        self.start + self.report.duration
+    }
+
+    /// τ(t) = τ₀ + L·s(t − τ₀): the path's own time at time `t` of the scaled motion.
+    #[must_use]
+    pub fn path_time(&self, t: f64) -> f64 {
+        path_time(&self.law, self.start, self.span, t)
+    }
+
+    /// The path in time: each joint driven by the law ([`Retimed`]).
+    ///
+    /// # Errors
+    /// [`TimingError::LengthMismatch`] or [`TimingError::OtherSpan`] for a path of another
+    /// joint count or span than the one the scaling was found for.
+    pub fn apply<P: Profile>(
+        &self,
+        path: Trajectory<P>,
+    ) -> Result<Trajectory<Retimed<P>>, TimingError> {
+        if path.len() != self.joints {
+            return Err(other_path(path.len(), self.joints));
+        }
+        let (start, end) = (path.start_time(), path.end_time());
+        if start != self.start || end - start != self.span {
+            return Err(TimingError::OtherSpan {
+                start,
+                end,
+                expected_start: self.start,
+                expected_end: self.start + self.span,
+            });
+        }
+        let joints = path
+            .into_joints()
+            .into_iter()
+            .map(|p| Retimed::new(p, Arc::clone(&self.law), self.start, self.span))
+            .collect();
+        Trajectory::synchronized(joints).map_err(|_| other_path(0, self.joints))
+    }
+}
+
+/// The time-optimal time law of `path` within each joint's velocity and acceleration
+/// `limits` (one per joint, in joint order), by TOPP-RA.
+///
+/// The path is the trajectory read as a function of its parameter: s ∈ [0, 1] runs along its
+/// own clock τ from its start to its end, q(s) = Q(τ₀ + s·L). The result keeps the geometry
+/// and chooses s(t): the fastest law, on the grid of `options`, with |q̇ⱼ| ≤ vⱼ and
+/// |q̈ⱼ| ≤ aⱼ, from the start pace to the end pace.
+///
+/// **What holds between grid points.** The grid law meets the limits exactly at the grid
+/// points (at both ends of every stage, with interpolation). Between them the path's
+/// derivatives change, so the result is then checked at `check_samples` instants per stage,
+/// and wherever a check exceeds a limit by more than `slack` (relative) the limits at that
+/// stage's ends are tightened by the excess and the problem solved again, up to
+/// `max_rounds` times. The result meets every limit within the slack at every checked
+/// instant, or the call fails with [`TimingError::LimitsNotMet`].
+///
+/// # Errors
+/// Bad limits or options ([`TimingError::BadLimit`], [`TimingError::LengthMismatch`],
+/// [`TimingError::GridPoints`], …), a path that stands still inside its span
+/// ([`TimingError::PathRests`]) or is not finite, a start or end pace the limits do not
+/// allow, no feasible law, limits not met after the refinement, a jerk limit not met.
+///
+/// ```
+/// use knotpath_profiles::{Limits, Polynomial, Trajectory};
+/// use knotpath_timing::{TimingOptions, time_optimal};
+/// // A straight joint-space line: the optimum is the trapezoid of the slower joint.
+/// let line = Trajectory::new(vec![
+///     Polynomial::from_coefficients(0.0, 1.0, &[0.0, 2.0])?, // joint 1: 0 → 2 rad
+///     Polynomial::from_coefficients(0.0, 1.0, &[0.0, 1.0])?, // joint 2: 0 → 1 rad
+/// ])?;
+/// let limits = [Limits { velocity: 1.0, acceleration: 1.0 }; 2];
+/// let options = TimingOptions { grid_points: 2001, ..TimingOptions::default() };
+/// let scaling = time_optimal(&line, &limits, &options)?;
+/// // Joint 1: 2 rad at 1 rad/s with 1 rad/s² ramps takes 2/1 + 1/1 = 3 s.
+/// assert!((scaling.duration() - 3.0).abs() < 1e-5);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn time_optimal<P: Profile>(
+    path: &Trajectory<P>,
+    limits: &[Limits],
+    options: &TimingOptions,
+) -> Result<TimeScaling, TimingError> {
+    time_optimal_with_speeds(path, limits, &[], options)
+}
+
+/// [`time_optimal`] with extra speed limits along the path (a tool speed, say).
+///
+/// # Errors
+/// As [`time_optimal`]; a speed limit that is not positive and finite, or whose rate is not
+/// finite along the path.
+pub fn time_optimal_with_speeds<P: Profile>(
+    path: &Trajectory<P>,
+    limits: &[Limits],
+    speeds: &[SpeedLimit<'_>],
+    options: &TimingOptions,
+) -> Result<TimeScaling, TimingError> {
+    let (velocity, acceleration) = check_limits(path.len(), limits)?;
+    let speed: Vec<f64> = speeds
+        .iter()
+        .map(|s| positive("a speed limit", s.limit))
+        .collect::<Result<_, _>>()?;
+    check_options(path.len(), options)?;
+    let grid = GridPath::new(path, options.grid_points, speeds)?;
+    let (start_rate, end_rate) = (options.start_rate, options.end_rate);
+    let x_start = (start_rate / grid.span).powi(2);
+    let x_end = (end_rate / grid.span).powi(2);
+    let points = grid.s.len();
+    let mut scale = vec![1.0; points];
+    let checked = Checked {
+        velocity: &velocity,
+        acceleration: &acceleration,
+        speeds,
+    };
+    let mut states = vec![State::default(); path.len()];
+    let mut rounds = 0;
+    let (grid_law, law, worst) = loop {
+        let grid_law = reachability::solve(
+            &grid,
+            &reachability::Limits {
+                velocity: &velocity,
+                acceleration: &acceleration,
+                speed: &speed,
+                scale: &scale,
+            },
+            options.discretization,
+            x_start,
+            x_end,
+        )?;
+        let law = law_of(&grid, &grid_law)?;
+        if options.check_samples == 0 {
+            break (grid_law, law, None);
+        }
+        let stages = check_stages(
+            path,
+            &grid,
+            &law,
+            &checked,
+            options.check_samples,
+            &mut states,
+        )?;
+        let worst = stages
+            .iter()
+            .map(Worst::overall)
+            .fold(None, |w: Option<Excess>, e| match w {
+                Some(w) if w.ratio >= e.ratio => Some(w),
+                _ => Some(e),
+            });
+        let limit = 1.0 + options.slack;
+        let over = stages.iter().any(|w| w.overall().ratio > limit);
+        if !over {
+            break (grid_law, law, worst);
+        }
+        if rounds == options.max_rounds {
+            let w = worst.unwrap_or(Excess {
+                ratio: f64::NAN,
+                bound: Bound::EndSpeed,
+                time: 0.0,
+                s: 0.0,
+            });
+            return Err(TimingError::LimitsNotMet {
+                bound: w.bound,
+                ratio: w.ratio,
+                time: w.time,
+                s: w.s,
+                rounds,
+            });
+        }
+        let last = points - 1;
+        for (i, w) in stages.iter().enumerate() {
+            let ratio = w.overall().ratio;
+            if ratio > limit {
+                for k in [i, i + 1] {
+                    // An end whose speed is given keeps its limits: tightened, it could
+                    // not have that speed.
+                    let given = (k == 0 && x_start > 0.0) || (k == last && x_end > 0.0);
+                    if !given {
+                        scale[k] /= ratio;
+                    }
+                }
+            }
+        }
+        rounds += 1;
+    };
+    let optimal_duration = law.duration();
+    let samples = options.check_samples.max(2);
+    let (peak, steps) = grid_jerk(path, &grid, &law, samples, &mut states)?;
+    let (law, worst, jerk) = match &options.jerk_limits {
+        None => (
+            law,
+            worst,
+            JerkReport {
+                peak,
+                acceleration_steps: steps,
+                smoothing: None,
+            },
+        ),
+        Some(jerk_limits) => smooth(
+            path,
+            &grid,
+            law,
+            &checked,
+            jerk_limits,
+            &steps,
+            options,
+            &mut states,
+        )?,
+    };
+    Ok(TimeScaling {
+        report: TimingReport {
+            duration: law.duration(),
+            optimal_duration,
+            grid: grid.s.clone(),
+            active: grid_law.active,
+            rounds,
+            worst,
+            jerk,
+        },
+        law: Arc::new(law),
+        start: grid.start,
+        span: grid.span,
+        joints: path.len(),
+    })
+}
+
+/// The time law of a grid solution.
+fn law_of(grid: &GridPath, solution: &GridLaw) -> Result<TimeLaw, TimingError> {
+    let law = TimeLaw::from_grid(&grid.s, &solution.x, &solution.u);
+    let t = law.grid_times();
+    if let Some(i) = t
+        .windows(2)
+        .position(|w| !(w[1] > w[0] && w[1].is_finite()))
+    {
+        return Err(TimingError::Infeasible {
+            s: grid.s[i],
+            time: grid.time_at(grid.s[i]),
+            bound: solution.active[i],
+        });
+    }
+    Ok(law)
+}
+
+/// The law smoothed and stretched until every joint's jerk is within its limit and the
+/// velocity and acceleration limits still hold at the checked instants.
+#[allow(clippy::too_many_arguments)]
+fn smooth<P: Profile>(
+    path: &Trajectory<P>,
+    grid: &GridPath,
+    law: TimeLaw,
+    checked: &Checked<'_>,
+    jerk_limits: &[f64],
+    steps: &[f64],
+    options: &TimingOptions,
+    states: &mut [State],
+) -> Result<(TimeLaw, Option<Excess>, JerkReport), TimingError> {
+    let count = options.check_samples.max(2) * (grid.s.len() - 1) + 1;
+    let mut jerk = vec![0.0; grid.joints];
+    // A step Δq̈ spread over w gives a jerk of about Δq̈/w.
+    let mut window = steps
+        .iter()
+        .zip(jerk_limits)
+        .map(|(step, limit)| step / limit)
+        .fold(0.0, f64::max)
+        .max(law.grid_duration() * 1e-6);
+    let slack = 1.0 + options.slack;
+    let mut round = 0;
+    loop {
+        let smoothed = law.smoothed(window, 1.0);
+        let worst = check_times(path, grid, &smoothed, checked, count, states, &mut jerk)?;
+        // Stretching by k divides velocities by k, accelerations by k², jerks by k³.
+        let stretch = 1.0_f64
+            .max(worst.speed.ratio * (1.0 + 1e-12))
+            .max((worst.acceleration.ratio * (1.0 + 1e-12)).sqrt());
+        let ratio = jerk
+            .iter()
+            .zip(jerk_limits)
+            .map(|(j, limit)| j / (stretch.powi(3) * limit))
+            .fold(0.0, f64::max);
+        let stretch = if ratio <= slack {
+            stretch
+        } else if round < WINDOW_ROUNDS {
+            window *= ratio;
+            round += 1;
+            continue;
+        } else {
+            // The window alone did not do it: stretch until the jerk is within the limit.
+            stretch * (ratio * (1.0 + 1e-12)).cbrt()
+        };
+        let final_law = law.smoothed(window, stretch);
+        let worst = check_times(path, grid, &final_law, checked, count, states, &mut jerk)?;
+        if let Some((joint, (&j, &limit))) = jerk
+            .iter()
+            .zip(jerk_limits)
+            .enumerate()
+            .find(|(_, (j, limit))| **j > **limit * slack)
+        {
+            return Err(TimingError::JerkNotMet {
+                joint,
+                jerk: j,
+                limit,
+                window,
+            });
+        }
+        let overall = worst.overall();
+        if overall.ratio > slack {
+            return Err(TimingError::LimitsNotMet {
+                bound: overall.bound,
+                ratio: overall.ratio,
+                time: overall.time,
+                s: overall.s,
+                rounds: round,
+            });
+        }
+        return Ok((
+            final_law,
+            Some(overall),
+            JerkReport {
+                peak: jerk,
+                acceleration_steps: vec![0.0; grid.joints],
+                smoothing: Some(Smoothing { window, stretch }),
+            },
+        ));
+    }
+}
+
+/// The velocity and acceleration limits, checked.
+fn check_limits(joints: usize, limits: &[Limits]) -> Result<(Vec<f64>, Vec<f64>), TimingError> {
+    if limits.len() != joints {
+        return Err(TimingError::LengthMismatch {
+            what: "joint limits",
+            given: limits.len(),
+            joints,
+        });
+    }
+    let check = |joint, what, value: f64| {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(TimingError::BadLimit { joint, what, value })
+        }
+    };
+    let mut velocity = Vec::with_capacity(joints);
+    let mut acceleration = Vec::with_capacity(joints);
+    for (joint, l) in limits.iter().enumerate() {
+        velocity.push(check(joint, "velocity", l.velocity)?);
+        acceleration.push(check(joint, "acceleration", l.acceleration)?);
+    }
+    Ok((velocity, acceleration))
+}
+
+/// The options, checked.
+fn check_options(joints: usize, options: &TimingOptions) -> Result<(), TimingError> {
+    if !(2..=MAX_GRID_POINTS).contains(&options.grid_points) {
+        return Err(TimingError::GridPoints {
+            points: options.grid_points,
+            min: 2,
+            max: MAX_GRID_POINTS,
+        });
+    }
+    non_negative("the start rate", options.start_rate)?;
+    non_negative("the end rate", options.end_rate)?;
+    non_negative("the slack", options.slack)?;
+    if options.check_samples > MAX_CHECK_SAMPLES {
+        return Err(TimingError::GridPoints {
+            points: options.check_samples,
+            min: 0,
+            max: MAX_CHECK_SAMPLES,
+        });
+    }
+    if let Some(jerk) = &options.jerk_limits {
+        if jerk.len() != joints {
+            return Err(TimingError::LengthMismatch {
+                what: "jerk limits",
+                given: jerk.len(),
+                joints,
+            });
+        }
+        for (joint, &value) in jerk.iter().enumerate() {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(TimingError::BadLimit {
+                    joint,
+                    what: "jerk",
+                    value,
+                });
+            }
+        }
+        if options.start_rate != 0.0 || options.end_rate != 0.0 {
+            return Err(TimingError::SmoothingNeedsRest {
+                start: options.start_rate,
+                end: options.end_rate,
+            });
+        }
+    }
+    Ok(())
+}
