@@ -10,6 +10,7 @@
 //! | [`kinematics`] | `knotpath-kinematics` | the planar 2R, the PUMA 560 (thesis and DH models), the SIR-1 |
 //! | [`cartesian`] | `knotpath-cartesian` | Cartesian paths, curvature, segmentation, knot points within a tolerance |
 //! | [`splines`] | `knotpath-splines` | quartic splines (Procedures 1 and 2), via-point cubics, the least-jerk quintic reference |
+//! | [`timing`] | `knotpath-timing` | time-optimal time scaling (TOPP-RA) of joint paths within velocity, acceleration and speed limits, with a jerk bound |
 //! | [`tracking`] | `knotpath-tracking` | stepper-motor tracking of joint profiles |
 //! | [`avoidance`] | `knotpath-avoidance` | SIR-1 obstacle avoidance around a sphere-enclosed cube |
 //! | [`pipeline`] | (here) | Cartesian path → knots → joint splines → tracking, with one report |
@@ -68,6 +69,8 @@ pub use knotpath_kinematics as kinematics;
 pub use knotpath_profiles as profiles;
 #[cfg(feature = "splines")]
 pub use knotpath_splines as splines;
+#[cfg(feature = "timing")]
+pub use knotpath_timing as timing;
 #[cfg(feature = "tracking")]
 pub use knotpath_tracking as tracking;
 

@@ -133,6 +133,16 @@ pub enum PipelineError {
     /// The arm has no joints: there is no trajectory to plan.
     #[error("the arm has no joints: there is no trajectory to plan")]
     NoJoints,
+    /// The time scaling failed: bad options, an infeasible start or end, limits not met.
+    #[error("time scaling: {0}")]
+    Timing(#[from] knotpath_timing::TimingError),
+    /// A joint has neither a velocity and acceleration limit from the arm nor a motor, so the
+    /// time scaling has nothing to time it to.
+    #[error("joint {} has no velocity or acceleration limit (from the arm or a motor) to time-scale to", joint + 1)]
+    NoRateLimit {
+        /// The joint, from 0.
+        joint: usize,
+    },
     /// The tracking stage refused the splines, the motors or the settings (e.g. a number of
     /// motors other than the arm's joints).
     #[cfg(feature = "tracking")]

@@ -14,11 +14,13 @@ pub const LIMIT_SLACK: f64 = 1e-9;
 /// The first joint (in order position, velocity, acceleration within each joint) whose spline
 /// passes one of `arm`'s limits, as [`PipelineError::LimitExceeded`], with the path's own
 /// need (`motion`) where it passes the limit too, and the nearest singularity where it is
-/// near.
+/// near. The velocity and acceleration only with `rates` (a time-scaled plan replaces the
+/// splines' own timing).
 pub(crate) fn check<A: Arm>(
     arm: &A,
     splines: &[JointSpline],
     motion: &PathJointMotion,
+    rates: bool,
 ) -> Result<(), PipelineError> {
     let singularity = motion
         .nearest_singularity()
@@ -49,6 +51,9 @@ pub(crate) fn check<A: Arm>(
                     None,
                 ));
             }
+        }
+        if !rates {
+            continue;
         }
         for (quantity, derivative, limits, path) in [
             (

@@ -39,6 +39,7 @@ mod grading;
 mod limits;
 mod report;
 mod spline;
+mod timing;
 
 pub use ends::{
     END_STATE_AGREEMENT, END_STATE_MAX_SPAN, END_STATE_STEP, EndStateFailure, EndStates, PathEnd,
@@ -48,6 +49,9 @@ pub use grading::GRADING_RATIO;
 pub use limits::LIMIT_SLACK;
 pub use report::{JointSummary, PipelineReport, PlannedPath};
 pub use spline::{JointSpline, SplineChoice};
+#[cfg(feature = "tracking")]
+pub use timing::motor_rate_limits;
+pub use timing::{LimitSource, MOTOR_LIMIT_MARGIN, TimedPath, TimingSummary};
 
 use knotpath_cartesian::{
     CartesianError, CartesianPath, Deviation, JointPeak, Knot, Settings, SingularityPass,
@@ -56,6 +60,7 @@ use knotpath_cartesian::{
 };
 use knotpath_kinematics::Arm;
 use knotpath_profiles::{Profile, Trajectory};
+use knotpath_timing::TimingOptions;
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{StepperMotor, TrackingSettings, track};
 
@@ -122,6 +127,7 @@ pub struct Pipeline<'a, A: Arm, P: ?Sized> {
     end_states: EndStates,
     checks: OutputChecks,
     check_samples: usize,
+    timing: Option<TimingOptions>,
     #[cfg(feature = "tracking")]
     motors: Option<(Vec<StepperMotor>, TrackingSettings)>,
 }
@@ -156,6 +162,7 @@ where
             end_states: EndStates::default(),
             checks: OutputChecks::default(),
             check_samples: SPLINE_CHECK_SAMPLES,
+            timing: None,
             #[cfg(feature = "tracking")]
             motors: None,
         }
@@ -198,6 +205,19 @@ where
     #[must_use]
     pub fn check_samples(mut self, samples: usize) -> Self {
         self.check_samples = samples;
+        self
+    }
+
+    /// Time-scale the splines: keep their geometry and give them the time-optimal timing
+    /// (knotpath-timing's TOPP-RA) within each joint's velocity and acceleration limits, the
+    /// arm's or, with [`motors`](Self::motors), the motors' (less [`MOTOR_LIMIT_MARGIN`])
+    /// where lower. The tolerances still hold: the time-scaled trajectory is each spline at
+    /// the path's own time τ(t), and the splines' deviation is measured at equal path times.
+    /// The splines themselves are then not held to the rate limits (their own timing is
+    /// replaced); their position limits are.
+    #[must_use]
+    pub fn time_scaling(mut self, options: TimingOptions) -> Self {
+        self.timing = Some(options);
         self
     }
 
@@ -345,13 +365,32 @@ where
             if let Some(jump) = motion.jump {
                 return Err(jump.error().into());
             }
-            limits::check(self.arm, &splines, &motion)?;
+            limits::check(self.arm, &splines, &motion, self.timing.is_none())?;
         }
 
-        #[cfg(feature = "tracking")]
-        let tracking = match &self.motors {
-            Some((motors, settings)) => Some(track(&splines, motors, settings)?),
+        let splines = Trajectory::new(splines).map_err(|_| PipelineError::NoJoints)?;
+        let timed = match &self.timing {
+            Some(options) => {
+                let (limits, sources) = timing::rate_limits(
+                    self.arm,
+                    joints,
+                    #[cfg(feature = "tracking")]
+                    self.motors.as_ref(),
+                )?;
+                let timed = timing::scale(&splines, &limits, options)?;
+                let summary = timing::summary(&timed, limits, sources, splines.duration());
+                Some((timed, summary))
+            }
             None => None,
+        };
+
+        #[cfg(feature = "tracking")]
+        let tracking = match (&self.motors, &timed) {
+            (Some((motors, settings)), Some((timed, _))) => {
+                Some(track(timed.trajectory.joints(), motors, settings)?)
+            }
+            (Some((motors, settings)), None) => Some(track(splines.joints(), motors, settings)?),
+            (None, _) => None,
         };
 
         let summaries = splines
@@ -406,16 +445,17 @@ where
             check_samples: self.check_samples,
             spline_deviation: check.report,
             spline_bound: check.bound,
-            stability: splines.first().and_then(JointSpline::stability),
+            stability: splines.joints().first().and_then(JointSpline::stability),
             nearest_singularity,
             path_samples: motion.samples,
             joints: summaries,
+            timing: timed.as_ref().map(|(_, summary)| summary.clone()),
         };
         Ok(PlannedPath {
             knots,
             approximation: cartesian,
-            // The one refusal is no joint at all.
-            splines: Trajectory::new(splines).map_err(|_| PipelineError::NoJoints)?,
+            splines,
+            timed: timed.map(|(timed, _)| timed),
             end_states,
             report,
             #[cfg(feature = "tracking")]

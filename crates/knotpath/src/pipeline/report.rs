@@ -10,7 +10,7 @@ use knotpath_splines::{Continuity, EndState, Peak, Stability};
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{JointReport, Tracking};
 
-use super::{JointSpline, OutputChecks, SplineChoice};
+use super::{JointSpline, OutputChecks, SplineChoice, TimedPath, TimingSummary};
 
 /// A planned trajectory: the knots, one spline per joint through them, and (with motors) its
 /// tracking.
@@ -21,8 +21,12 @@ pub struct PlannedPath<J> {
     /// The Cartesian stage's own report (segments, lines, polygon sides, deviations, the
     /// intervals it could not bring within the tolerances).
     pub approximation: ApproximationReport,
-    /// One spline per joint, in joint order, on one clock: `splines[j]` is joint j's.
+    /// One spline per joint, in joint order, on one clock: `splines[j]` is joint j's. On the
+    /// path's own time law; with a time scaling, [`timed`](Self::timed) is what to send.
     pub splines: Trajectory<JointSpline>,
+    /// The splines time-scaled, when [`Pipeline::time_scaling`](super::Pipeline::time_scaling)
+    /// asked for it.
+    pub timed: Option<TimedPath>,
     /// The (start, end) state each spline was built with.
     pub end_states: Vec<(EndState, EndState)>,
     /// What each stage achieved.
@@ -105,6 +109,8 @@ pub struct PipelineReport {
     pub path_samples: usize,
     /// Per joint.
     pub joints: Vec<JointSummary>,
+    /// The time scaling, when there was one.
+    pub timing: Option<TimingSummary>,
 }
 
 /// One joint's part of the report.
@@ -265,6 +271,9 @@ impl fmt::Display for PipelineReport {
                 write!(f, "\n  motor: {motor}")?;
             }
             writeln!(f)?;
+        }
+        if let Some(timing) = &self.timing {
+            write!(f, "{timing}")?;
         }
         Ok(())
     }

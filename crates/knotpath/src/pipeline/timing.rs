@@ -1,0 +1,207 @@
+//! The splines time-scaled (knotpath-timing): the geometry kept, the fastest timing within
+//! each joint's velocity and acceleration limits, the arm's or, with motors, the motors'.
+
+use std::fmt;
+
+use knotpath_kinematics::Arm;
+use knotpath_profiles::{Limits, Trajectory};
+use knotpath_timing::{Excess, Retimed, Smoothing, TimeScaling, TimingOptions, time_optimal};
+#[cfg(feature = "tracking")]
+use knotpath_tracking::{StepperMotor, TrackingSettings};
+
+use super::{JointSpline, PipelineError};
+
+/// The share of a motor's limits the time scaling leaves unused: it times the splines to
+/// (1 − 10⁻³) of each motor's top speed and acceleration at the joint, so that the dense
+/// check's slack and the tracker's rounding never meet a limit.
+pub const MOTOR_LIMIT_MARGIN: f64 = 1e-3;
+
+/// Where a time scaling's limits came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LimitSource {
+    /// The arm's velocity and acceleration limits.
+    Arm,
+    /// The motors' (less [`MOTOR_LIMIT_MARGIN`]), where lower than the arm's.
+    Motors,
+}
+
+/// The splines time-scaled: the law and the trajectory in time.
+#[derive(Debug, Clone)]
+pub struct TimedPath {
+    /// The time law s(t), its grid and report.
+    pub scaling: TimeScaling,
+    /// One joint per spline, each its spline at the path's own time τ(t)
+    /// ([`TimeScaling::path_time`]).
+    pub trajectory: Trajectory<Retimed<JointSpline>>,
+}
+
+/// What the time scaling did, for the report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimingSummary {
+    /// Per joint, the limits it timed to.
+    pub limits: Vec<Limits>,
+    /// Per joint, where they came from.
+    pub sources: Vec<LimitSource>,
+    /// The path's own duration, s (its Cartesian time law's).
+    pub path_duration: f64,
+    /// The time-scaled duration, s.
+    pub duration: f64,
+    /// The time-optimal grid law's duration before any jerk smoothing, s.
+    pub optimal_duration: f64,
+    /// Grid points.
+    pub grid_points: usize,
+    /// Refinement rounds.
+    pub rounds: usize,
+    /// The largest value over limit at the checked instants.
+    pub worst: Option<Excess>,
+    /// Per joint, the peak |jerk| at the checked instants, rad/s³.
+    pub peak_jerk: Vec<f64>,
+    /// Per joint, the largest step of the acceleration, rad/s² (0 when smoothed).
+    pub acceleration_steps: Vec<f64>,
+    /// The smoothing, when a jerk limit was given.
+    pub smoothing: Option<Smoothing>,
+}
+
+impl fmt::Display for TimingSummary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "duration: {} s (time-optimal; the path's own {} s; {} grid points, {} refinement rounds{})",
+            self.duration,
+            self.path_duration,
+            self.grid_points,
+            self.rounds,
+            match self.smoothing {
+                Some(s) => format!(
+                    ", smoothed over {:.4e} s and stretched {:.6} for the jerk, {:.4e} s longer than the optimum",
+                    s.window,
+                    s.stretch,
+                    self.duration - self.optimal_duration
+                ),
+                None => String::new(),
+            }
+        )?;
+        if let Some(w) = &self.worst {
+            writeln!(
+                f,
+                "timing: largest value over limit {:.9} ({}, at {:.4} s)",
+                w.ratio, w.bound, w.time
+            )?;
+        }
+        for (j, (l, source)) in self.limits.iter().zip(&self.sources).enumerate() {
+            writeln!(
+                f,
+                "timing joint {}: limits {:.4e} rad/s, {:.4e} rad/s^2 ({}); peak jerk {:.4e} rad/s^3, acceleration steps <= {:.4e} rad/s^2",
+                j + 1,
+                l.velocity,
+                l.acceleration,
+                match source {
+                    LimitSource::Arm => "arm",
+                    LimitSource::Motors => "motor",
+                },
+                self.peak_jerk[j],
+                self.acceleration_steps[j]
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Each joint's velocity and acceleration limits: the arm's, or the motors' less
+/// [`MOTOR_LIMIT_MARGIN`] where lower.
+///
+/// # Errors
+/// [`PipelineError::NoRateLimit`] for a joint with neither.
+pub(crate) fn rate_limits<A: Arm>(
+    arm: &A,
+    joints: usize,
+    #[cfg(feature = "tracking")] motors: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+) -> Result<(Vec<Limits>, Vec<LimitSource>), PipelineError> {
+    let mut limits = Vec::with_capacity(joints);
+    let mut sources = Vec::with_capacity(joints);
+    #[cfg(feature = "tracking")]
+    let motor_limits = motors.map(|(m, settings)| motor_rate_limits(m, settings));
+    for joint in 0..joints {
+        let mut v = arm.velocity_limits().get(joint).copied();
+        let mut a = arm.acceleration_limits().get(joint).copied();
+        let mut source = LimitSource::Arm;
+        #[cfg(feature = "tracking")]
+        if let Some(Some(&(mv, ma))) = motor_limits.as_ref().map(|m| m.get(joint)) {
+            if v.is_none_or(|v| mv < v) || a.is_none_or(|a| ma < a) {
+                source = LimitSource::Motors;
+            }
+            v = Some(v.map_or(mv, |v| v.min(mv)));
+            a = Some(a.map_or(ma, |a| a.min(ma)));
+        }
+        let (Some(velocity), Some(acceleration)) = (v, a) else {
+            return Err(PipelineError::NoRateLimit { joint });
+        };
+        limits.push(Limits {
+            velocity,
+            acceleration,
+        });
+        sources.push(source);
+    }
+    Ok((limits, sources))
+}
+
+/// Each motor's joint speed and acceleration limits at the tracker's step period, less
+/// [`MOTOR_LIMIT_MARGIN`]: within them the tracker follows a profile that starts at its own
+/// speed on the nearest step at every step time.
+#[cfg(feature = "tracking")]
+#[must_use]
+pub fn motor_rate_limits(motors: &[StepperMotor], settings: &TrackingSettings) -> Vec<(f64, f64)> {
+    let period = settings.step_period.unwrap_or_else(|| {
+        motors
+            .iter()
+            .map(|m| 1.0 / m.max_step_rate())
+            .fold(0.0, f64::max)
+    });
+    let keep = 1.0 - MOTOR_LIMIT_MARGIN;
+    motors
+        .iter()
+        .map(|m| {
+            (
+                keep * m.max_step_rate_at(period) * m.resolution(),
+                keep * m.joint_max_acceleration(),
+            )
+        })
+        .collect()
+}
+
+/// The splines time-scaled within `limits`.
+pub(crate) fn scale(
+    splines: &Trajectory<JointSpline>,
+    limits: &[Limits],
+    options: &TimingOptions,
+) -> Result<TimedPath, PipelineError> {
+    let scaling = time_optimal(splines, limits, options)?;
+    let trajectory = scaling.apply(splines.clone())?;
+    Ok(TimedPath {
+        scaling,
+        trajectory,
+    })
+}
+
+/// The summary of a time scaling.
+pub(crate) fn summary(
+    timed: &TimedPath,
+    limits: Vec<Limits>,
+    sources: Vec<LimitSource>,
+    path_duration: f64,
+) -> TimingSummary {
+    let report = timed.scaling.report();
+    TimingSummary {
+        limits,
+        sources,
+        path_duration,
+        duration: report.duration,
+        optimal_duration: report.optimal_duration,
+        grid_points: report.grid.len(),
+        rounds: report.rounds,
+        worst: report.worst,
+        peak_jerk: report.jerk.peak.clone(),
+        acceleration_steps: report.jerk.acceleration_steps.clone(),
+        smoothing: report.jerk.smoothing,
+    }
+}
