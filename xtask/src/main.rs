@@ -44,11 +44,12 @@ impl Step {
 /// The facade's features, each of which must build alone (a test checks the manifest and
 /// [`CI_STEPS`] against this list).
 #[cfg(test)]
-const FACADE_FEATURES: [&str; 8] = [
+const FACADE_FEATURES: [&str; 9] = [
     "profiles",
     "kinematics",
     "cartesian",
     "splines",
+    "timing",
     "tracking",
     "avoidance",
     "pipeline",
@@ -92,6 +93,7 @@ const CI_STEPS: &[Step] = &[
     alone!("kinematics"),
     alone!("cartesian"),
     alone!("splines"),
+    alone!("timing"),
     alone!("tracking"),
     alone!("avoidance"),
     alone!("pipeline"),

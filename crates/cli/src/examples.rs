@@ -23,8 +23,9 @@ macro_rules! shipped {
 }
 
 /// Every shipped job.
-pub const SHIPPED: [ShippedJob; 4] = shipped!(
+pub const SHIPPED: [ShippedJob; 5] = shipped!(
     "thesis-cycloid",
+    "thesis-cycloid-timed",
     "example-363-line",
     "sir1-example-1",
     "quintic-move",

@@ -883,6 +883,7 @@ mod tests {
                     position: tolerance,
                     orientation: f64::INFINITY,
                 },
+                time_map: None,
             };
             let names = ["a".to_owned(), "b".to_owned()];
             let limits = [knotpath::kinematics::JointLimits::FULL_TURN; 2];

@@ -116,6 +116,8 @@ pub struct Job {
     pub spline: Option<SplineSpec>,
     /// Stepper motors tracking the joints.
     pub tracking: Option<TrackingSpec>,
+    /// How the motion is timed: its own time law, or time-optimal within the limits.
+    pub timing: Option<TimingSpec>,
     /// The exported trajectory.
     pub output: OutputSpec,
 }
@@ -130,6 +132,7 @@ pub(crate) struct JobRest {
     pub(crate) tolerances: Option<ToleranceSpec>,
     pub(crate) spline: Option<SplineSpec>,
     pub(crate) tracking: Option<TrackingSpec>,
+    pub(crate) timing: Option<TimingSpec>,
     #[serde(default)]
     pub(crate) output: OutputSpec,
 }
@@ -460,6 +463,32 @@ pub struct SplineSpec {
     pub method: Option<SplineChoice>,
     /// The joints' end states: "path" (default, the path's own motion) or "rest".
     pub ends: Option<EndStates>,
+}
+
+/// How the motion is timed (`[timing]`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimingSpec {
+    /// `"keep"` (the default): the path's own time law, a limit it exceeds an error;
+    /// `"optimal"`: the geometry kept, time-optimal within the arm's velocity and
+    /// acceleration limits (the motors' where `[tracking]` gives lower ones).
+    pub mode: Option<TimingMode>,
+    /// Grid points of the time scaling, both ends included (default 1000).
+    pub grid_points: Option<usize>,
+    /// Per joint, the largest |jerk|, rad/s^3 (default none: the acceleration steps at the
+    /// grid points); the motion is smoothed until it holds.
+    pub jerk_limits: Option<Vec<f64>>,
+}
+
+/// How a motion is timed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum TimingMode {
+    /// The path's own time law.
+    #[default]
+    Keep,
+    /// Time-optimal within the limits.
+    Optimal,
 }
 
 /// Stepper motors tracking the joints.

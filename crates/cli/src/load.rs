@@ -112,6 +112,7 @@ pub fn parse_job(text: &str) -> Result<Job, ParseError> {
         tolerances: rest.tolerances,
         spline: rest.spline,
         tracking: rest.tracking,
+        timing: rest.timing,
         output: rest.output,
     })
 }

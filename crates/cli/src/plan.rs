@@ -8,7 +8,10 @@ use knotpath::avoidance::{Adjustment, plan_points};
 use knotpath::cartesian::{CartesianPath, Deviation};
 use knotpath::kinematics::{Arm, exceeds};
 use knotpath::pipeline::OutputChecks;
+use knotpath::pipeline::{MOTOR_LIMIT_MARGIN, motor_rate_limits};
+use knotpath::profiles::Limits;
 use knotpath::profiles::Trajectory;
+use knotpath::timing::{TimeScaling, TimingOptions, time_optimal};
 use knotpath::tracking::track;
 
 use crate::arm::{BuiltArm, JobArm, Motors};
@@ -27,6 +30,9 @@ pub struct PathCheck {
     pub arm: Arc<dyn JobArm>,
     /// The tolerances: position (m) and, for an arm that controls it, orientation (rad).
     pub tolerance: Deviation,
+    /// With a time scaling, the path's own time at each time of the trajectory: the
+    /// deviation is measured against the path at the same path parameter.
+    pub time_map: Option<TimeScaling>,
 }
 
 impl PathCheck {
@@ -34,7 +40,8 @@ impl PathCheck {
     /// an arm that reaches positions only).
     #[must_use]
     pub fn deviation(&self, t: f64, q: &[f64]) -> Deviation {
-        let pose = self.path.pose(t);
+        let tau = self.time_map.as_ref().map_or(t, |m| m.path_time(t));
+        let pose = self.path.pose(tau);
         self.arm.deviation(&pose, q).unwrap_or(Deviation {
             position: f64::NAN,
             orientation: f64::NAN,
@@ -144,8 +151,9 @@ fn law_rates(arm: &BuiltArm, profiles: &Trajectory, rate: f64) -> Result<(), Fie
 pub fn plan(request: Request) -> Result<JobPlan, PlanError> {
     check_reach(&request)?;
     let tracking = request.tracking.as_ref();
+    let timing = request.timing.as_ref();
     let arm = &request.arm;
-    match request.motion {
+    let mut plan = match request.motion {
         Motion::Cartesian(c) => {
             let planned = arm.object().plan_cartesian(&c, tracking)?;
             let path_check = (c.checks == OutputChecks::Enforce).then(|| PathCheck {
@@ -159,26 +167,130 @@ pub fn plan(request: Request) -> Result<JobPlan, PlanError> {
                         f64::INFINITY
                     },
                 },
+                time_map: planned.time_map,
             });
-            Ok(JobPlan {
+            JobPlan {
                 profiles: planned.profiles,
                 path_check,
                 knots: planned.knots,
                 report: planned.report,
-            })
+            }
         }
-        Motion::Joints(j) => plan_joints(arm, j, tracking),
+        Motion::Joints(j) => plan_joints(arm, j, tracking, timing)?,
         Motion::Avoid(a) => match arm.sir1() {
-            Some(sir1) => plan_avoid(sir1, &a, tracking),
-            None => Err(FieldError::new("path.kind", "an `avoid` path needs the SIR-1 arm").into()),
+            Some(sir1) => plan_avoid(arm, sir1, &a, tracking, timing)?,
+            None => {
+                return Err(
+                    FieldError::new("path.kind", "an `avoid` path needs the SIR-1 arm").into(),
+                );
+            }
         },
+    };
+    if timing.is_some() {
+        // The time-scaled motion has its own span: the export's cap, again.
+        let (t0, tf) = plan.interval();
+        let samples = knotpath::profiles::SampleGrid::new(t0, tf, request.rate)
+            .map_err(|e| FieldError::new("output.rate", e))?
+            .count();
+        if samples > crate::build::MAX_SAMPLES {
+            return Err(FieldError::new(
+                "output.rate",
+                format!(
+                    "{} Hz over the time-scaled [{t0}, {tf}] s gives {samples} samples, more than {}",
+                    request.rate,
+                    crate::build::MAX_SAMPLES
+                ),
+            )
+            .into());
+        }
     }
+    let _ = writeln!(
+        plan.report,
+        "duration: {} s ({})",
+        plan.profiles.duration(),
+        if timing.is_some() {
+            "time-optimal within the limits"
+        } else {
+            "the path's own time law"
+        }
+    );
+    Ok(plan)
+}
+
+/// `profiles` time-scaled within the arm's velocity and acceleration limits, the motors'
+/// (less [`MOTOR_LIMIT_MARGIN`]) where lower, with a line for the report.
+fn time_scaled(
+    arm: &BuiltArm,
+    profiles: Trajectory,
+    options: &TimingOptions,
+    tracking: Option<&Motors>,
+    report: &mut String,
+) -> Result<Trajectory, PlanError> {
+    let motor_limits = tracking.map(|(motors, settings)| motor_rate_limits(motors, settings));
+    let mut limits = Vec::with_capacity(profiles.len());
+    for joint in 0..profiles.len() {
+        let motor = motor_limits.as_ref().and_then(|m| m.get(joint).copied());
+        let velocity = [
+            arm.velocity_limits().get(joint).copied(),
+            motor.map(|m| m.0),
+        ];
+        let acceleration = [
+            arm.acceleration_limits().get(joint).copied(),
+            motor.map(|m| m.1),
+        ];
+        let least = |v: [Option<f64>; 2]| v.into_iter().flatten().reduce(f64::min);
+        let (Some(velocity), Some(acceleration)) = (least(velocity), least(acceleration)) else {
+            return Err(FieldError::new(
+                "timing.mode",
+                format!(
+                    "joint {} has no velocity or acceleration limit to time-scale to (the arm gives none; add [tracking] motors)",
+                    joint + 1
+                ),
+            )
+            .into());
+        };
+        limits.push(Limits {
+            velocity,
+            acceleration,
+        });
+    }
+    let scaling = time_optimal(&profiles, &limits, options).map_err(|e| {
+        PlanError::Failure(PlanFailure {
+            stage: "the time scaling",
+            field: Some("timing"),
+            message: e.to_string(),
+        })
+    })?;
+    let r = scaling.report();
+    let _ = writeln!(
+        report,
+        "time scaling: {} s against the law's own {} s ({} grid points, {} refinement rounds, largest value over limit {:.9}{}){}",
+        r.duration,
+        profiles.duration(),
+        r.grid.len(),
+        r.rounds,
+        r.worst.map_or(f64::NAN, |w| w.ratio),
+        if motor_limits.is_some() {
+            format!(", the motors' limits less {MOTOR_LIMIT_MARGIN} where lower")
+        } else {
+            String::new()
+        },
+        r.jerk.smoothing.map_or_else(String::new, |s| format!(
+            "; smoothed over {:.4e} s, stretched {:.6}",
+            s.window, s.stretch
+        ))
+    );
+    let timed = scaling
+        .apply(profiles)
+        .map_err(|e| failure("the time scaling", e))?;
+    Ok(timed.into_boxed())
 }
 
 fn plan_joints(
     arm: &BuiltArm,
     request: JointsRequest,
     tracking: Option<&Motors>,
+    timing: Option<&TimingOptions>,
 ) -> Result<JobPlan, PlanError> {
     let knots = request
         .times
@@ -208,9 +320,13 @@ fn plan_joints(
         request.waypoints.len(),
         request.law
     );
-    track_into(&mut report, &request.profiles, tracking)?;
+    let profiles = match timing {
+        Some(options) => time_scaled(arm, request.profiles, options, tracking, &mut report)?,
+        None => request.profiles,
+    };
+    track_into(&mut report, &profiles, tracking)?;
     Ok(JobPlan {
-        profiles: request.profiles,
+        profiles,
         path_check: None,
         knots,
         report,
@@ -218,9 +334,11 @@ fn plan_joints(
 }
 
 fn plan_avoid(
+    built: &BuiltArm,
     arm: &knotpath::kinematics::Sir1,
     request: &AvoidRequest,
     tracking: Option<&Motors>,
+    timing: Option<&TimingOptions>,
 ) -> Result<JobPlan, PlanError> {
     let plan = plan_points(
         arm,
@@ -279,7 +397,10 @@ fn plan_avoid(
         straight.time
     );
     let _ = writeln!(report, "planned path: {}", plan.verification);
-    let profiles = plan.trajectory.trajectory().clone().into_boxed();
+    let mut profiles = plan.trajectory.trajectory().clone().into_boxed();
+    if let Some(options) = timing {
+        profiles = time_scaled(built, profiles, options, tracking, &mut report)?;
+    }
     track_into(&mut report, &profiles, tracking)?;
     Ok(JobPlan {
         profiles,

@@ -2,6 +2,7 @@
 
 use knotpath::avoidance::{self, Obstacle};
 use knotpath::profiles::Trajectory;
+use knotpath::timing::TimingOptions;
 use nalgebra::Point3;
 
 pub use crate::arm::CartesianRequest;
@@ -72,6 +73,8 @@ pub struct Request {
     pub motion: Motion,
     /// Motors and how to track.
     pub tracking: Option<Motors>,
+    /// The time scaling, when `[timing]` asks for `mode = "optimal"`.
+    pub timing: Option<TimingOptions>,
     /// Samples per second of the export.
     pub rate: f64,
     /// The joints' names.

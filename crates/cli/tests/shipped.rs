@@ -14,8 +14,9 @@ use knotpath::pipeline::{Pipeline, SplineChoice};
 use knotpath::profiles::Profile;
 use knotpath_cli::examples::SHIPPED;
 
-const JOBS: [&str; 4] = [
+const JOBS: [&str; 5] = [
     "thesis-cycloid",
+    "thesis-cycloid-timed",
     "example-363-line",
     "sir1-example-1",
     "quintic-move",
@@ -375,4 +376,35 @@ fn default_output_directory_is_named_after_the_job() {
             .join("knotpath-out/quintic-move/trajectory.csv")
             .is_file()
     );
+}
+
+/// The thesis's case time-scaled to its Table IV motors: the report gives the duration on a
+/// line of its own, every motor stays on the nearest step with no limit hit, and the export
+/// (each sample checked against the path at the same path parameter) succeeded.
+#[test]
+fn thesis_cycloid_timed_is_tracked_by_its_motors() {
+    let (_dir, _) = plan("thesis-cycloid-timed");
+    let report = read(&_dir, "report.txt");
+    let duration: f64 = report
+        .lines()
+        .find_map(|l| l.strip_prefix("duration: "))
+        .and_then(|l| l.split(' ').next())
+        .and_then(|d| d.parse().ok())
+        .expect("a duration line");
+    // Slower than the thesis's 0.99 s: its motors give a fiftieth of what its splines ask.
+    assert!(duration > 3.0 && duration < 5.0, "{duration}");
+    let motors: Vec<&str> = report.lines().filter(|l| l.contains("motor: ")).collect();
+    assert_eq!(motors.len(), 6, "{report}");
+    for line in motors {
+        assert!(line.ends_with("no limit bound"), "{line}");
+        // "step S rad; max error E rad": within half a step (both printed to five digits).
+        let number = |key: &str| -> f64 {
+            let rest = &line[line.find(key).unwrap() + key.len()..];
+            rest.split(' ').next().unwrap().parse().unwrap()
+        };
+        assert!(
+            number("max error ") <= 0.5 * number("step ") * (1.0 + 1e-4),
+            "{line}"
+        );
+    }
 }

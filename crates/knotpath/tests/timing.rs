@@ -62,7 +62,7 @@ fn the_thesis_case_time_scaled_to_its_motors_is_tracked_within_a_step() {
         let mut on_spline = [0.0; 6];
         plan.splines.positions_into(tau, &mut on_spline).unwrap();
         assert_eq!(q, on_spline);
-        let pose = arm.tool_pose(&q.into());
+        let pose = arm.tool_pose(&q);
         let want = path.pose(tau);
         worst = worst.max((pose.translation.vector - want.translation.vector).norm());
     }

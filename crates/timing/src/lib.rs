@@ -59,6 +59,5 @@ pub use law::{PathState, Smoothing, TimeLaw};
 pub use options::{Discretization, MAX_GRID_POINTS, SpeedLimit, TimingOptions};
 pub use retimed::Retimed;
 pub use scaling::{
-    JerkReport, MAX_CHECK_SAMPLES, TimeScaling, TimingReport, time_optimal,
-    time_optimal_with_speeds,
+    JerkReport, MAX_CHECK_SAMPLES, TimeScaling, TimingReport, time_optimal, time_optimal_with,
 };

@@ -41,6 +41,7 @@ impl GridPath {
     pub fn new<P: Profile>(
         path: &Trajectory<P>,
         points: usize,
+        breakpoints: &[f64],
         speed_limits: &[SpeedLimit<'_>],
     ) -> Result<Self, TimingError> {
         let (start, end) = (path.start_time(), path.end_time());
@@ -50,7 +51,18 @@ impl GridPath {
         }
         let joints = path.len();
         let last = (points - 1) as f64;
-        let s: Vec<f64> = (0..points).map(|i| i as f64 / last).collect();
+        let mut s: Vec<f64> = (0..points).map(|i| i as f64 / last).collect();
+        // The path's own breakpoints (its pieces' ends, on its clock) join the grid, so that
+        // every stage lies inside one piece, where the path is smooth.
+        let gap = 1e-6 / last;
+        for &tau in breakpoints {
+            let b = (tau - start) / span;
+            if b.is_finite() && b > gap && b < 1.0 - gap {
+                s.push(b);
+            }
+        }
+        s.sort_by(f64::total_cmp);
+        s.dedup_by(|b, a| *b - *a < gap);
         let mut d1 = Vec::with_capacity(points * joints);
         let mut d2 = Vec::with_capacity(points * joints);
         let mut speed_rates = Vec::with_capacity(points * speed_limits.len());
@@ -177,8 +189,8 @@ impl GridPath {
             });
         }
         let stages = self.s.len() - 1;
-        let delta = 1.0 / stages as f64;
         for i in 0..stages {
+            let delta = self.s[i + 1] - self.s[i];
             let (v, a) = (self.d1(i), self.d2(i));
             let aa: f64 = a.iter().map(|x| x * x).sum();
             let va: f64 = v.iter().zip(a).map(|(x, y)| x * y).sum();
@@ -224,7 +236,9 @@ impl GridPath {
                 .map(|x| x.velocity * x.velocity)
                 .sum::<f64>()
                 .sqrt();
-            let interior = s > 0.5 * delta && s < 1.0 - 0.5 * delta;
+            let first = self.s[1] - self.s[0];
+            let final_ = self.s[stages] - self.s[stages - 1];
+            let interior = s > 0.5 * first && s < 1.0 - 0.5 * final_;
             if interior && speed <= REST_FRACTION * peak {
                 return Err(TimingError::PathRests {
                     s,

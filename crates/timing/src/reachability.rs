@@ -109,7 +109,6 @@ pub(crate) fn solve(
 ) -> Result<GridLaw, TimingError> {
     let points = path.s.len();
     let stages = points - 1;
-    let delta = 1.0 / stages as f64;
     let mut lo = vec![0.0; points];
     let mut hi = vec![0.0; points];
     // What bounds each set from above, resolved to a limit.
@@ -126,6 +125,7 @@ pub(crate) fn solve(
     hi[stages] = x_end;
     let mut stage = Stage::default();
     for i in (0..stages).rev() {
+        let delta = path.s[i + 1] - path.s[i];
         limits_of_stage(&mut stage, path, limits, discretization, i, delta);
         stage.add(2.0 * delta, 1.0, lo[i + 1], hi[i + 1], Tag::Next);
         let set = stage.feasible_x().map_err(|tag| TimingError::Infeasible {
@@ -150,6 +150,7 @@ pub(crate) fn solve(
     let mut active = vec![Bound::EndSpeed; stages];
     x[0] = x_start.clamp(lo[0], hi[0]);
     for i in 0..stages {
+        let delta = path.s[i + 1] - path.s[i];
         limits_of_stage(&mut stage, path, limits, discretization, i, delta);
         stage.add(2.0 * delta, 1.0, lo[i + 1], hi[i + 1], Tag::Next);
         let (u_hi, tag) = stage.largest_u(x[i]);

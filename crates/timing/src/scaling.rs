@@ -176,17 +176,24 @@ pub fn time_optimal<P: Profile>(
     limits: &[Limits],
     options: &TimingOptions,
 ) -> Result<TimeScaling, TimingError> {
-    time_optimal_with_speeds(path, limits, &[], options)
+    time_optimal_with(path, limits, &[], &[], options)
 }
 
-/// [`time_optimal`] with extra speed limits along the path (a tool speed, say).
+/// [`time_optimal`] with the path's breakpoints and extra speed limits along the path (a
+/// tool speed, say).
+///
+/// `breakpoints` are times of the path's own clock where its derivatives jump (a spline's
+/// knots): they join the grid, so that every stage lies
+/// inside one piece of the path. The acceleration of a path whose third derivative jumps has
+/// a kink there; inside a stage, it could peak between the checked instants.
 ///
 /// # Errors
 /// As [`time_optimal`]; a speed limit that is not positive and finite, or whose rate is not
 /// finite along the path.
-pub fn time_optimal_with_speeds<P: Profile>(
+pub fn time_optimal_with<P: Profile>(
     path: &Trajectory<P>,
     limits: &[Limits],
+    breakpoints: &[f64],
     speeds: &[SpeedLimit<'_>],
     options: &TimingOptions,
 ) -> Result<TimeScaling, TimingError> {
@@ -196,7 +203,7 @@ pub fn time_optimal_with_speeds<P: Profile>(
         .map(|s| positive("a speed limit", s.limit))
         .collect::<Result<_, _>>()?;
     check_options(path.len(), options)?;
-    let grid = GridPath::new(path, options.grid_points, speeds)?;
+    let grid = GridPath::new(path, options.grid_points, breakpoints, speeds)?;
     let (start_rate, end_rate) = (options.start_rate, options.end_rate);
     let x_start = (start_rate / grid.span).powi(2);
     let x_end = (end_rate / grid.span).powi(2);

@@ -2,6 +2,8 @@
 //! trapezoid (or a triangle); a monotone reparametrisation of one joint's line changes
 //! nothing; a circle under velocity limits alone takes ∫ max(|sin|, |cos|) dφ / v.
 
+#![allow(clippy::unwrap_used)] // helpers of tests: a failure is the test failing
+
 mod common;
 
 use common::{Circle, Warped, trapezoid_duration, worst_ratios};

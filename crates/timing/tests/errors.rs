@@ -1,5 +1,7 @@
 //! Bad input and infeasible problems: a typed error naming the value.
 
+#![allow(clippy::unwrap_used)] // helpers of tests: a failure is the test failing
+
 mod common;
 
 use common::Warped;

@@ -1,5 +1,7 @@
 //! The jerk report and the smoothing that bounds it, checked on the trajectory itself.
 
+#![allow(clippy::unwrap_used)] // helpers of tests: a failure is the test failing
+
 mod common;
 
 use common::{Warped, worst_ratios};

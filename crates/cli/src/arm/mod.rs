@@ -6,6 +6,7 @@
 mod pipeline;
 mod reach;
 
+use knotpath::timing::{TimeScaling, TimingOptions};
 use std::any::Any;
 use std::fmt::Debug;
 use std::sync::Arc;
@@ -39,12 +40,16 @@ pub struct CartesianRequest {
     pub checks: OutputChecks,
     /// Dense instants per knot interval of the splines' check.
     pub check_samples: usize,
+    /// The time scaling, if any (`[timing] mode = "optimal"`).
+    pub timing: Option<TimingOptions>,
 }
 
 /// What the pipeline gives for a Cartesian path.
 pub struct CartesianPlan {
-    /// One spline per joint.
+    /// One spline per joint, time-scaled where asked.
     pub profiles: Trajectory,
+    /// The time scaling, if any: the path's own time τ(t) at each time of `profiles`.
+    pub time_map: Option<TimeScaling>,
     /// The knot table.
     pub knots: Vec<KnotRow>,
     /// The pipeline's report.

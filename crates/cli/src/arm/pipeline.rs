@@ -29,6 +29,9 @@ where
     if let Some((motors, settings)) = tracking {
         pipeline = pipeline.motors(motors, *settings);
     }
+    if let Some(options) = &request.timing {
+        pipeline = pipeline.time_scaling(options.clone());
+    }
     let plan = pipeline.plan().map_err(|e| {
         let on = |stage, field| {
             PlanError::Failure(PlanFailure {
@@ -53,6 +56,9 @@ where
                 CartesianError::TooManyKnots { .. } | CartesianError::KnotCapReached { .. },
             ) => on("the pipeline", "tolerances.max_knots"),
             PipelineError::ToleranceNotMet { .. } => on("the pipeline", "tolerances"),
+            PipelineError::Timing(_) | PipelineError::NoRateLimit { .. } => {
+                on("the time scaling", "timing")
+            }
             _ => failure("the pipeline", e),
         }
     })?;
@@ -73,8 +79,13 @@ where
         })
         .collect();
     let report = plan.report.to_string();
+    let (profiles, time_map) = match plan.timed {
+        Some(timed) => (timed.trajectory.into_boxed(), Some(timed.scaling)),
+        None => (plan.splines.into_boxed(), None),
+    };
     Ok(CartesianPlan {
-        profiles: plan.splines.into_boxed(),
+        profiles,
+        time_map,
         knots,
         report,
     })

@@ -71,6 +71,7 @@ pub(super) fn cartesian(
         ends: spline.ends.unwrap_or(EndStates::Path),
         checks,
         check_samples,
+        timing: None,
     })
 }
 

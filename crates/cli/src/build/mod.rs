@@ -5,6 +5,7 @@
 mod arm;
 mod cartesian;
 mod path;
+mod timing;
 mod tracking;
 
 use knotpath::pipeline::EndStates;
@@ -14,6 +15,7 @@ use self::arm::build_arm;
 use self::cartesian::cartesian;
 pub use self::cartesian::{DEFAULT_ORIENTATION_TOLERANCE, MAX_JOB_CHECK_SAMPLES, MAX_JOB_KNOTS};
 use self::path::{build_avoid, build_corners, build_cycloid, build_joints, build_line};
+use self::timing::build_timing;
 use self::tracking::build_tracking;
 pub use crate::fields::{FieldError, MAX_LENGTH, MAX_TIME, MIN_INTERVAL, MIN_TOLERANCE};
 use crate::job::{Job, PathSpec};
@@ -68,7 +70,8 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
     }
     let joints = arm.joints();
     let path_kind = job.path.kind();
-    let motion = match &job.path {
+    let timing = build_timing(job.timing.as_ref(), joints)?;
+    let mut motion = match &job.path {
         PathSpec::Line(line) => Motion::Cartesian(cartesian(job, build_line(line)?)?),
         PathSpec::Corners(corners) => Motion::Cartesian(cartesian(job, build_corners(corners)?)?),
         PathSpec::ThesisCycloid(cycloid) => {
@@ -100,6 +103,9 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
             "obstacle",
             format!("only an `avoid` path plans around an obstacle (path.kind = {path_kind})"),
         ));
+    }
+    if let Motion::Cartesian(c) = &mut motion {
+        c.timing.clone_from(&timing);
     }
     let (t0, tf) = motion.interval();
     let tracking = job
@@ -139,6 +145,7 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
         path_kind,
         motion,
         tracking,
+        timing,
         rate,
         joint_names,
     })

@@ -5,7 +5,7 @@ use std::fmt;
 
 use knotpath_kinematics::Arm;
 use knotpath_profiles::{Limits, Trajectory};
-use knotpath_timing::{Excess, Retimed, Smoothing, TimeScaling, TimingOptions, time_optimal};
+use knotpath_timing::{Excess, Retimed, Smoothing, TimeScaling, TimingOptions, time_optimal_with};
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{StepperMotor, TrackingSettings};
 
@@ -66,7 +66,7 @@ impl fmt::Display for TimingSummary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "duration: {} s (time-optimal; the path's own {} s; {} grid points, {} refinement rounds{})",
+            "time scaling: {} s, time-optimal (the path's own {} s; {} grid points, {} refinement rounds{})",
             self.duration,
             self.path_duration,
             self.grid_points,
@@ -169,13 +169,20 @@ pub fn motor_rate_limits(motors: &[StepperMotor], settings: &TrackingSettings) -
         .collect()
 }
 
-/// The splines time-scaled within `limits`.
+/// The splines time-scaled within `limits`, their breakpoints on the grid (the quartics'
+/// third derivative jumps there: the acceleration has a kink).
 pub(crate) fn scale(
     splines: &Trajectory<JointSpline>,
     limits: &[Limits],
     options: &TimingOptions,
 ) -> Result<TimedPath, PipelineError> {
-    let scaling = time_optimal(splines, limits, options)?;
+    let mut breakpoints: Vec<f64> = splines
+        .iter()
+        .flat_map(|s| s.times().iter().copied())
+        .collect();
+    breakpoints.sort_by(f64::total_cmp);
+    breakpoints.dedup();
+    let scaling = time_optimal_with(splines, limits, &breakpoints, &[], options)?;
     let trajectory = scaling.apply(splines.clone())?;
     Ok(TimedPath {
         scaling,

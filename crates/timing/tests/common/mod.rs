@@ -1,5 +1,6 @@
 //! Paths with known time-optimal laws, and an independent check of a retimed trajectory.
 
+#![allow(clippy::unwrap_used)] // helpers of tests: a failure is the test failing
 #![allow(dead_code)]
 
 use knotpath_profiles::{Limits, Profile, State, Trajectory};
