@@ -1,6 +1,7 @@
 //! Criterion benches of the splines: building through 100 knots (Procedures 1 and 2, Chang's
-//! method, the quintic reference, the via-point cubics) and evaluating a sample, with the
-//! cursor (monotone times) and by binary search (random times).
+//! method, the quintic reference, the via-point cubics, the interpolating C² cubic), the
+//! interpolating cubic through 10 and 1000 knots, and evaluating a sample, with the cursor
+//! (monotone times) and by binary search (random times).
 //!
 //! `cargo bench -p knotpath-splines`
 
@@ -8,11 +9,18 @@ use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use knotpath_profiles::Profile;
-use knotpath_splines::{CubicSpline, EndState, QuarticSpline, QuinticSpline};
+use knotpath_splines::{
+    CubicBoundary, CubicSpline, EndState, InterpolatingCubic, QuarticSpline, QuinticSpline,
+};
 
 /// 100 knots at slightly uneven times, values of a smooth joint motion.
 fn knots() -> (Vec<f64>, Vec<f64>) {
-    let times: Vec<f64> = (0..100)
+    knots_of(100)
+}
+
+/// `n` knots 0.01 s apart on average, slightly uneven, values of a smooth joint motion.
+fn knots_of(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let times: Vec<f64> = (0..n)
         .map(|i| {
             let i = i as f64;
             0.01 * i + 0.002 * (0.7 * i).sin()
@@ -49,6 +57,32 @@ fn build(c: &mut Criterion) {
     g.bench_function("via-point cubics (heuristic velocities)", |b| {
         b.iter(|| CubicSpline::with_heuristic(black_box(&t), black_box(&y), 0.0, 0.0))
     });
+    g.bench_function("interpolating cubic (not-a-knot, Thomas sweep)", |b| {
+        b.iter(|| InterpolatingCubic::new(black_box(&t), black_box(&y), CubicBoundary::NotAKnot))
+    });
+    g.finish();
+}
+
+fn build_interpolating(c: &mut Criterion) {
+    let mut g = c.benchmark_group("interpolating cubic");
+    for n in [10, 1000] {
+        let (t, y) = knots_of(n);
+        for (name, boundary) in [
+            ("not-a-knot", CubicBoundary::NotAKnot),
+            ("natural", CubicBoundary::Natural),
+            (
+                "clamped",
+                CubicBoundary::Clamped {
+                    start: 0.0,
+                    end: -0.1,
+                },
+            ),
+        ] {
+            g.bench_function(format!("{n} knots, {name}"), |b| {
+                b.iter(|| InterpolatingCubic::new(black_box(&t), black_box(&y), boundary))
+            });
+        }
+    }
     g.finish();
 }
 
@@ -106,5 +140,5 @@ fn evaluate(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, build, evaluate);
+criterion_group!(benches, build, build_interpolating, evaluate);
 criterion_main!(benches);

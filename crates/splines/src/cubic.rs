@@ -166,8 +166,8 @@ impl ViaPointTrajectory {
         velocities: &[V],
     ) -> Result<Self, SplineError> {
         same_length("velocities", waypoints.len(), velocities.len())?;
-        let values = by_joint(times, waypoints)?;
-        let rates = by_joint(times, velocities)?;
+        let values = by_joint("ViaPointTrajectory", times, waypoints)?;
+        let rates = by_joint("ViaPointTrajectory", times, velocities)?;
         if rates.len() != values.len() {
             return Err(SplineError::JointCountMismatch {
                 index: 0,
@@ -192,7 +192,7 @@ impl ViaPointTrajectory {
         times: &[f64],
         waypoints: &[W],
     ) -> Result<Self, SplineError> {
-        let joints = by_joint(times, waypoints)?
+        let joints = by_joint("ViaPointTrajectory", times, waypoints)?
             .iter()
             .map(|y| CubicSpline::with_heuristic(times, y, 0.0, 0.0))
             .collect::<Result<_, _>>()?;
@@ -275,11 +275,16 @@ impl From<ViaPointTrajectory> for Trajectory<CubicSpline> {
 }
 
 /// Regroups per-knot vectors into per-joint sequences, checking that every vector has as many
-/// joints as the first and that there is one per knot time.
-fn by_joint<W: AsRef<[f64]>>(times: &[f64], rows: &[W]) -> Result<Vec<Vec<f64>>, SplineError> {
+/// joints as the first and that there is one per knot time (at least two knots; `method`
+/// names the constructor in the error).
+pub(crate) fn by_joint<W: AsRef<[f64]>>(
+    method: &'static str,
+    times: &[f64],
+    rows: &[W],
+) -> Result<Vec<Vec<f64>>, SplineError> {
     if times.len() < CUBIC_MIN_KNOTS {
         return Err(SplineError::TooFewKnots {
-            method: "ViaPointTrajectory",
+            method,
             needed: CUBIC_MIN_KNOTS,
             given: times.len(),
         });

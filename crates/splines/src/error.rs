@@ -7,10 +7,12 @@ use thiserror::Error;
 /// Each variant names the offending index and value, so the message alone says what to fix.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SplineError {
-    /// A knot time, knot value or per-knot velocity was NaN or infinite.
+    /// A knot time, knot value, per-knot velocity or per-joint end velocity was NaN or
+    /// infinite.
     #[error("{name}[{index}] must be finite, got {value}")]
     NonFiniteKnot {
-        /// Which sequence: `"times"`, `"values"`, `"velocities"`.
+        /// Which sequence: `"times"`, `"values"`, `"velocities"`, `"start_velocities"`,
+        /// `"end_velocities"`.
         name: &'static str,
         /// Position in the sequence.
         index: usize,
@@ -57,6 +59,18 @@ pub enum SplineError {
         /// Joints of waypoint 0.
         expected: usize,
         /// Joints of this waypoint.
+        given: usize,
+    },
+
+    /// A sequence with one entry per joint (the end velocities of a multi-joint trajectory)
+    /// has a different length than the waypoints have joints.
+    #[error("{name} has {given} entries, the waypoints have {joints} joints (one per joint)")]
+    JointLengthMismatch {
+        /// The sequence, e.g. `"start_velocities"`.
+        name: &'static str,
+        /// Joints of the waypoints.
+        joints: usize,
+        /// Entries given.
         given: usize,
     },
 

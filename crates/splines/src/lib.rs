@@ -19,6 +19,11 @@
 //!   given (or [heuristic](heuristic_velocities)) velocities, after the SIR-1 paper's
 //!   section 5, for one joint or several with common times (a
 //!   [`Trajectory`](knotpath_profiles::Trajectory) of cubics).
+//! - [`InterpolatingCubic`]: the C² cubic spline through the knots, what scipy's
+//!   `CubicSpline` gives, with a [`CubicBoundary`] at the ends (not-a-knot, clamped end
+//!   velocities, natural), solved as a tridiagonal system by a Thomas sweep; for one joint,
+//!   or several with common times ([`InterpolatingCubic::trajectory`],
+//!   [`InterpolatingCubic::trajectory_clamped`]).
 //! - [`QuinticSpline`]: the reference, the clamped least-jerk (C⁴) quintic spline, solved
 //!   globally as a banded system with faer.
 //!
@@ -54,16 +59,19 @@ mod cubic;
 mod end_state;
 mod error;
 mod extrema;
+mod interpolating;
 mod piecewise;
 mod quartic;
 mod quintic;
 mod stability;
+mod tridiagonal;
 
 pub use chord_deviation::ChordDeviation;
 pub use cubic::{CUBIC_MIN_KNOTS, CubicSpline, ViaPointTrajectory, heuristic_velocities};
 pub use end_state::EndState;
 pub use error::SplineError;
 pub use extrema::{Continuity, MAX_COEFFICIENTS, Peak};
+pub use interpolating::{CubicBoundary, INTERPOLATING_CUBIC_MIN_KNOTS, InterpolatingCubic};
 pub use piecewise::{Cursor, PiecewisePolynomial};
 pub use quartic::{PseudoKnot, QUARTIC_MIN_KNOTS, QuarticMethod, QuarticSegment, QuarticSpline};
 pub use quintic::{QUINTIC_MIN_KNOTS, QuinticSpline};

@@ -6,8 +6,8 @@ mod common;
 use common::*;
 use knotpath_profiles::Profile;
 use knotpath_splines::{
-    CubicSpline, EndState, POSITION_GROWTH_RATIO_THRESHOLD, QuarticSpline, QuinticSpline,
-    VELOCITY_GROWTH_RATIO_THRESHOLD,
+    CubicBoundary, CubicSpline, EndState, InterpolatingCubic, POSITION_GROWTH_RATIO_THRESHOLD,
+    QuarticSpline, QuinticSpline, VELOCITY_GROWTH_RATIO_THRESHOLD,
 };
 use proptest::prelude::*;
 
@@ -80,6 +80,58 @@ proptest! {
         assert_interpolates(&q, &t, &y, 1e-12);
         close(q.velocity(t[0]), v0, 1e-12);
         close(q.velocity(t[t.len() - 1]), vf, 1e-12);
+    }
+
+    #[test]
+    fn interpolating_cubics_are_c2_interpolate_and_meet_their_boundary(
+        (t, y) in knots(), v0 in -2.0f64..2.0, vf in -2.0f64..2.0
+    ) {
+        let n = t.len();
+        for boundary in [
+            CubicBoundary::NotAKnot,
+            CubicBoundary::Natural,
+            CubicBoundary::Clamped { start: v0, end: vf },
+        ] {
+            let q = InterpolatingCubic::new(&t, &y, boundary).expect("valid knots");
+            let p = q.piecewise();
+            assert_interpolates(&q, &t, &y, 1e-12);
+            // C²: no jump of q, q′, q″ at any knot, relative to each one's scale.
+            let jumps = p.continuity();
+            for (k, jump) in [jumps.position, jumps.velocity, jumps.acceleration]
+                .iter()
+                .enumerate()
+            {
+                prop_assert!(
+                    jump.value.abs() <= 1e-12 * derivative_scale(p, k),
+                    "{boundary:?}: derivative {k} jumps by {} at t = {}", jump.value, jump.time
+                );
+            }
+            let (t0, tf) = (t[0], t[n - 1]);
+            match boundary {
+                CubicBoundary::NotAKnot => {
+                    // No jerk jump at the second and second-last knots (n ≥ 4; three knots
+                    // are one parabola, jerk zero).
+                    let jerk_scale = derivative_scale(p, 3);
+                    for i in [1, n - 2] {
+                        let jump = q.jerk(t[i]) - q.jerk(0.5 * (t[i - 1] + t[i]));
+                        prop_assert!(
+                            jump.abs() <= 1e-12 * jerk_scale,
+                            "jerk jumps by {jump} at knot {i} (scale {jerk_scale})"
+                        );
+                    }
+                }
+                CubicBoundary::Natural => {
+                    let scale = derivative_scale(p, 2);
+                    prop_assert!(q.acceleration(t0).abs() <= 1e-12 * scale);
+                    prop_assert!(q.acceleration(tf).abs() <= 1e-12 * scale);
+                }
+                CubicBoundary::Clamped { start, end } => {
+                    let scale = derivative_scale(p, 1);
+                    prop_assert!((q.velocity(t0) - start).abs() <= 1e-12 * scale);
+                    prop_assert!((q.velocity(tf) - end).abs() <= 1e-12 * scale);
+                }
+            }
+        }
     }
 
     #[test]
