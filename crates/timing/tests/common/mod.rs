@@ -3,6 +3,8 @@
 #![allow(clippy::unwrap_used)] // helpers of tests: a failure is the test failing
 #![allow(dead_code)]
 
+pub mod toppra;
+
 use knotpath_profiles::{Limits, Profile, State, Trajectory};
 
 /// q(s) = q0 + d·g(s) on the clock τ = s (over [0, 1]), g(s) = s + c·sin(2πs)/(2π): a
