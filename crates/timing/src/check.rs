@@ -11,8 +11,10 @@ use crate::path::GridPath;
 /// The limits a law is checked against (unscaled).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Checked<'a> {
-    pub velocity: &'a [f64],
-    pub acceleration: &'a [f64],
+    /// 1 / each joint's velocity limit.
+    pub inverse_velocity: &'a [f64],
+    /// 1 / each joint's acceleration limit.
+    pub inverse_acceleration: &'a [f64],
     pub speeds: &'a [SpeedLimit<'a>],
 }
 
@@ -73,79 +75,221 @@ impl Worst {
 }
 
 /// Every joint's velocity and acceleration over its limit (and each speed limit's) at path
-/// parameter `s` moving with (ṡ, s̈); the worst kept in `worst`.
+/// parameter `s` moving with (ṡ, s̈), from the path's derivatives there (`states`, with
+/// respect to s) and the speed limits' |dp/ds| (`rates`); the worst kept in `worst`.
 #[allow(clippy::too_many_arguments)]
+fn rates_from(
+    states: &[State],
+    rates: &[f64],
+    limits: &Checked<'_>,
+    [s, sd, sdd]: [f64; 3],
+    time: f64,
+    worst: &mut Worst,
+) {
+    let x = sd * sd;
+    for (joint, ((q, &iv), &ia)) in states
+        .iter()
+        .zip(limits.inverse_velocity)
+        .zip(limits.inverse_acceleration)
+        .enumerate()
+    {
+        let velocity = (q.velocity * sd).abs() * iv;
+        let acceleration = (q.acceleration * x + q.velocity * sdd).abs() * ia;
+        if velocity > worst.speed.ratio || velocity.is_nan() {
+            worst
+                .speed
+                .keep(velocity, Bound::Velocity { joint }, time, s);
+        }
+        if acceleration > worst.acceleration.ratio || acceleration.is_nan() {
+            worst
+                .acceleration
+                .keep(acceleration, Bound::Acceleration { joint }, time, s);
+        }
+    }
+    for (index, (limit, rate)) in limits.speeds.iter().zip(rates).enumerate() {
+        worst
+            .speed
+            .keep(rate * sd / limit.limit, Bound::Speed { index }, time, s);
+    }
+}
+
+/// [`rates_from`] with the path evaluated at `s`.
 fn rates_at<P: Profile>(
     path: &Trajectory<P>,
     grid: &GridPath,
     limits: &Checked<'_>,
-    [s, sd, sdd]: [f64; 3],
+    motion: [f64; 3],
     time: f64,
     states: &mut [State],
+    rates: &mut Vec<f64>,
     worst: &mut Worst,
 ) -> Result<(), TimingError> {
-    grid.derivatives(path, s, states)?;
-    for (joint, ((q, &v), &a)) in states
-        .iter()
-        .zip(limits.velocity)
-        .zip(limits.acceleration)
-        .enumerate()
-    {
-        let velocity = q.velocity * sd;
-        let acceleration = q.acceleration * sd * sd + q.velocity * sdd;
-        worst
-            .speed
-            .keep(velocity.abs() / v, Bound::Velocity { joint }, time, s);
-        worst.acceleration.keep(
-            acceleration.abs() / a,
-            Bound::Acceleration { joint },
-            time,
-            s,
-        );
-    }
-    if !limits.speeds.is_empty() {
-        let tau = grid.time_at(s);
-        for (index, limit) in limits.speeds.iter().enumerate() {
-            let speed = (limit.rate)(tau).abs() * grid.span * sd;
-            worst
-                .speed
-                .keep(speed / limit.limit, Bound::Speed { index }, time, s);
-        }
-    }
+    grid.derivatives(path, motion[0], states)?;
+    speed_rates(grid, limits, motion[0], rates);
+    rates_from(states, rates, limits, motion, time, worst);
     Ok(())
 }
 
-/// The worst excess on each stage of the grid law, at `samples` instants per stage (both
-/// ends, with the stage's own acceleration).
+/// Each speed limit's |dp/ds| at `s`, into `rates`.
+fn speed_rates(grid: &GridPath, limits: &Checked<'_>, s: f64, rates: &mut Vec<f64>) {
+    rates.clear();
+    if !limits.speeds.is_empty() {
+        let tau = grid.time_at(s);
+        rates.extend(
+            limits
+                .speeds
+                .iter()
+                .map(|l| (l.rate)(tau).abs() * grid.span),
+        );
+    }
+}
+
+/// The most path derivatives [`StageSamples`] keeps (joints × instants, 32 MB of them);
+/// beyond, it evaluates the path at every check.
+const MAX_CACHED: usize = 1 << 20;
+
+/// The instants at which every stage is checked: `per_stage` evenly spaced values of s on
+/// each stage, both ends included, with the path's derivatives there, evaluated once for all
+/// the refinement rounds (the check happens at fixed s, so only the law changes).
+pub(crate) struct StageSamples {
+    per_stage: usize,
+    s: Vec<f64>,
+    /// The path's derivatives at each instant, `joints` per instant, when cached.
+    states: Option<Vec<State>>,
+    /// Each speed limit's |dp/ds| at each instant, when cached.
+    rates: Vec<f64>,
+}
+
+impl StageSamples {
+    /// `per_stage` (at least 2) instants per stage of `grid`.
+    pub fn new<P: Profile>(
+        path: &Trajectory<P>,
+        grid: &GridPath,
+        limits: &Checked<'_>,
+        per_stage: usize,
+    ) -> Result<Self, TimingError> {
+        let per_stage = per_stage.max(2);
+        let stages = grid.s.len() - 1;
+        let mut s = Vec::with_capacity(stages * per_stage);
+        for w in grid.s.windows(2) {
+            for k in 0..per_stage {
+                s.push(if k + 1 == per_stage {
+                    w[1]
+                } else {
+                    w[0] + (w[1] - w[0]) * k as f64 / (per_stage - 1) as f64
+                });
+            }
+        }
+        let joints = grid.joints;
+        let (states, rates) = if s.len() * (joints + limits.speeds.len()) <= MAX_CACHED {
+            let mut states = vec![State::default(); s.len() * joints];
+            let mut rates = Vec::with_capacity(s.len() * limits.speeds.len());
+            let mut buffer = Vec::new();
+            for (at, (slot, &si)) in states.chunks_mut(joints).zip(&s).enumerate() {
+                // A stage's ends are grid points, whose derivatives the grid holds.
+                let (stage, k) = (at / per_stage, at % per_stage);
+                let end = match k {
+                    0 => Some(stage),
+                    _ if k + 1 == per_stage => Some(stage + 1),
+                    _ => None,
+                };
+                match end {
+                    Some(i) => {
+                        for (j, q) in slot.iter_mut().enumerate() {
+                            *q = State {
+                                position: 0.0,
+                                velocity: grid.d1(i)[j],
+                                acceleration: grid.d2(i)[j],
+                                jerk: grid.d3(i)[j],
+                            };
+                        }
+                        rates.extend_from_slice(grid.speed_rates(i));
+                    }
+                    None => {
+                        grid.derivatives(path, si, slot)?;
+                        speed_rates(grid, limits, si, &mut buffer);
+                        rates.extend_from_slice(&buffer);
+                    }
+                }
+            }
+            (Some(states), rates)
+        } else {
+            (None, Vec::new())
+        };
+        Ok(Self {
+            per_stage,
+            s,
+            states,
+            rates,
+        })
+    }
+}
+
+/// The worst excess on each stage of the grid law at its [`StageSamples`] (both ends with
+/// the stage's own acceleration: on stage i, x(s) = xᵢ + 2uᵢ(s − sᵢ) exactly), and each
+/// joint's peak |jerk| inside the stages there (into `jerk`).
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn check_stages<P: Profile>(
     path: &Trajectory<P>,
     grid: &GridPath,
     law: &TimeLaw,
     limits: &Checked<'_>,
-    samples: usize,
+    samples: &StageSamples,
     states: &mut [State],
+    jerk: &mut [f64],
 ) -> Result<Vec<Worst>, TimingError> {
-    let samples = samples.max(2);
+    jerk.fill(0.0);
     let stages = grid.s.len() - 1;
+    let (t, sd, u) = (
+        law.grid_times(),
+        law.grid_speeds(),
+        law.stage_accelerations(),
+    );
+    let joints = grid.joints;
+    let speeds = limits.speeds.len();
     let mut out = Vec::with_capacity(stages);
-    let mut t0 = 0.0;
+    let mut rates = Vec::with_capacity(speeds);
     for i in 0..stages {
-        let dt = law.stage_duration(i);
         let mut worst = Worst::NONE;
-        for k in 0..samples {
-            let h = dt * k as f64 / (samples - 1) as f64;
-            rates_at(
-                path,
-                grid,
-                limits,
-                law.on_stage(i, h),
-                t0 + h,
-                states,
-                &mut worst,
-            )?;
+        let x0 = sd[i] * sd[i];
+        for k in 0..samples.per_stage {
+            let at = i * samples.per_stage + k;
+            let s = samples.s[at];
+            let speed = (x0 + 2.0 * u[i] * (s - grid.s[i])).max(0.0).sqrt();
+            let mean = sd[i] + speed;
+            let time = t[i]
+                + if mean > 0.0 {
+                    2.0 * (s - grid.s[i]) / mean
+                } else {
+                    0.0
+                };
+            let motion = [s, speed, u[i]];
+            let here: &[State] = match &samples.states {
+                Some(cached) => {
+                    let here = &cached[at * joints..(at + 1) * joints];
+                    rates_from(
+                        here,
+                        &samples.rates[at * speeds..(at + 1) * speeds],
+                        limits,
+                        motion,
+                        time,
+                        &mut worst,
+                    );
+                    here
+                }
+                None => {
+                    rates_at(
+                        path, grid, limits, motion, time, states, &mut rates, &mut worst,
+                    )?;
+                    states
+                }
+            };
+            for (peak, q) in jerk.iter_mut().zip(here) {
+                let j = q.jerk * speed * speed * speed + 3.0 * q.acceleration * speed * u[i];
+                *peak = peak.max(j.abs());
+            }
         }
         out.push(worst);
-        t0 += dt;
     }
     Ok(out)
 }
@@ -163,11 +307,21 @@ pub(crate) fn check_times<P: Profile>(
     let count = count.max(2);
     let duration = law.duration();
     let mut worst = Worst::NONE;
+    let mut rates = Vec::with_capacity(limits.speeds.len());
     jerk.fill(0.0);
     for k in 0..count {
         let t = duration * k as f64 / (count - 1) as f64;
         let [s, sd, sdd, sddd] = law.state(t);
-        rates_at(path, grid, limits, [s, sd, sdd], t, states, &mut worst)?;
+        rates_at(
+            path,
+            grid,
+            limits,
+            [s, sd, sdd],
+            t,
+            states,
+            &mut rates,
+            &mut worst,
+        )?;
         for (peak, q) in jerk.iter_mut().zip(states.iter()) {
             let j = q.jerk * sd * sd * sd + 3.0 * q.acceleration * sd * sdd + q.velocity * sddd;
             *peak = peak.max(j.abs());
@@ -176,29 +330,30 @@ pub(crate) fn check_times<P: Profile>(
     Ok(worst)
 }
 
-/// The jerk of the grid law: per joint the peak |q⃛| inside the stages (at `samples` per
-/// stage) and the largest step of q̈ at a grid point, |q′ⱼ(sᵢ)|·|uᵢ − uᵢ₋₁|.
-pub(crate) fn grid_jerk<P: Profile>(
-    path: &Trajectory<P>,
+/// The largest step of each joint's q̈ at a grid point, |q′ⱼ(sᵢ)|·|uᵢ − uᵢ₋₁|, into
+/// `steps`; and with `at_grid`, the peak |q⃛| at the ends of every stage from the grid's own
+/// derivatives, into `inside` (for a law that was not checked between grid points).
+pub(crate) fn grid_jerk(
     grid: &GridPath,
     law: &TimeLaw,
-    samples: usize,
-    states: &mut [State],
-) -> Result<(Vec<f64>, Vec<f64>), TimingError> {
-    let samples = samples.max(2);
-    let joints = grid.joints;
-    let mut inside = vec![0.0_f64; joints];
-    let mut steps = vec![0.0_f64; joints];
+    at_grid: bool,
+    inside: &mut [f64],
+    steps: &mut [f64],
+) {
     let u = law.stage_accelerations();
+    let sd = law.grid_speeds();
+    steps.fill(0.0);
+    if at_grid {
+        inside.fill(0.0);
+    }
     for i in 0..u.len() {
-        let dt = law.stage_duration(i);
-        for k in 0..samples {
-            let h = dt * k as f64 / (samples - 1) as f64;
-            let [s, sd, sdd] = law.on_stage(i, h);
-            grid.derivatives(path, s, states)?;
-            for (peak, q) in inside.iter_mut().zip(states.iter()) {
-                let j = q.jerk * sd * sd * sd + 3.0 * q.acceleration * sd * sdd;
-                *peak = peak.max(j.abs());
+        if at_grid {
+            for k in [i, i + 1] {
+                for (peak, (&d2, &d3)) in inside.iter_mut().zip(grid.d2(k).iter().zip(grid.d3(k))) {
+                    let v = sd[k];
+                    let j = d3 * v * v * v + 3.0 * d2 * v * u[i];
+                    *peak = peak.max(j.abs());
+                }
             }
         }
         if i > 0 {
@@ -208,5 +363,4 @@ pub(crate) fn grid_jerk<P: Profile>(
             }
         }
     }
-    Ok((inside, steps))
 }

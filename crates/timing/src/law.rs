@@ -131,18 +131,6 @@ impl TimeLaw {
             }
         }
     }
-
-    /// (s, ṡ, s̈) of grid stage `i` at `h` s into it.
-    #[must_use]
-    pub(crate) fn on_stage(&self, i: usize, h: f64) -> [f64; 3] {
-        self.stages.on_stage(i, h)
-    }
-
-    /// The duration of grid stage i, s.
-    #[must_use]
-    pub(crate) fn stage_duration(&self, i: usize) -> f64 {
-        self.stages.t[i + 1] - self.stages.t[i]
-    }
 }
 
 impl Stages {

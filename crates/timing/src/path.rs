@@ -30,6 +30,8 @@ pub(crate) struct GridPath {
     pub d1: Vec<f64>,
     /// q″ⱼ(sᵢ) at `i * joints + j`.
     pub d2: Vec<f64>,
+    /// q‴ⱼ(sᵢ) at `i * joints + j`.
+    pub d3: Vec<f64>,
     /// |dp/ds| of speed limit k at sᵢ, at `i * speeds + k`.
     pub speed_rates: Vec<f64>,
     /// Speed limits.
@@ -65,6 +67,7 @@ impl GridPath {
         s.dedup_by(|b, a| *b - *a < gap);
         let mut d1 = Vec::with_capacity(points * joints);
         let mut d2 = Vec::with_capacity(points * joints);
+        let mut d3 = Vec::with_capacity(points * joints);
         let mut speed_rates = Vec::with_capacity(points * speed_limits.len());
         let mut states = vec![State::default(); joints];
         let this = Self {
@@ -74,6 +77,7 @@ impl GridPath {
             s: Vec::new(),
             d1: Vec::new(),
             d2: Vec::new(),
+            d3: Vec::new(),
             speed_rates: Vec::new(),
             speeds: speed_limits.len(),
         };
@@ -83,6 +87,7 @@ impl GridPath {
             for st in &states {
                 d1.push(st.velocity);
                 d2.push(st.acceleration);
+                d3.push(st.jerk);
             }
             for limit in speed_limits {
                 let rate = (limit.rate)(tau);
@@ -99,6 +104,7 @@ impl GridPath {
             s,
             d1,
             d2,
+            d3,
             speed_rates,
             ..this
         };
@@ -159,6 +165,12 @@ impl GridPath {
     #[inline]
     pub fn d2(&self, i: usize) -> &[f64] {
         &self.d2[i * self.joints..(i + 1) * self.joints]
+    }
+
+    /// q‴ⱼ at grid point i.
+    #[inline]
+    pub fn d3(&self, i: usize) -> &[f64] {
+        &self.d3[i * self.joints..(i + 1) * self.joints]
     }
 
     /// Speed-limit rates |dp/ds| at grid point i.

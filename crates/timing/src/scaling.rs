@@ -5,7 +5,7 @@ use std::sync::Arc;
 use knotpath_profiles::{Limits, Profile, State, Trajectory};
 
 use crate::bound::Bound;
-use crate::check::{Checked, Excess, Worst, check_stages, check_times, grid_jerk};
+use crate::check::{Checked, Excess, StageSamples, Worst, check_stages, check_times, grid_jerk};
 use crate::error::{TimingError, non_negative, other_path, positive};
 use crate::law::{Smoothing, TimeLaw};
 use crate::options::{MAX_GRID_POINTS, SpeedLimit, TimingOptions};
@@ -209,13 +209,27 @@ pub fn time_optimal_with<P: Profile>(
     let x_end = (end_rate / grid.span).powi(2);
     let points = grid.s.len();
     let mut scale = vec![1.0; points];
+    let inverse = |v: &[f64]| v.iter().map(|l| 1.0 / l).collect::<Vec<f64>>();
+    let (inverse_velocity, inverse_acceleration) = (inverse(&velocity), inverse(&acceleration));
     let checked = Checked {
-        velocity: &velocity,
-        acceleration: &acceleration,
+        inverse_velocity: &inverse_velocity,
+        inverse_acceleration: &inverse_acceleration,
         speeds,
     };
     let mut states = vec![State::default(); path.len()];
+    let mut peak = vec![0.0; path.len()];
+    let mut steps = vec![0.0; path.len()];
     let mut rounds = 0;
+    let samples = if options.check_samples == 0 {
+        None
+    } else {
+        Some(StageSamples::new(
+            path,
+            &grid,
+            &checked,
+            options.check_samples,
+        )?)
+    };
     let (grid_law, law, worst) = loop {
         let grid_law = reachability::solve(
             &grid,
@@ -230,17 +244,10 @@ pub fn time_optimal_with<P: Profile>(
             x_end,
         )?;
         let law = law_of(&grid, &grid_law)?;
-        if options.check_samples == 0 {
+        let Some(samples) = &samples else {
             break (grid_law, law, None);
-        }
-        let stages = check_stages(
-            path,
-            &grid,
-            &law,
-            &checked,
-            options.check_samples,
-            &mut states,
-        )?;
+        };
+        let stages = check_stages(path, &grid, &law, &checked, samples, &mut states, &mut peak)?;
         let worst = stages
             .iter()
             .map(Worst::overall)
@@ -276,8 +283,12 @@ pub fn time_optimal_with<P: Profile>(
                     // An end whose speed is given keeps its limits: tightened, it could
                     // not have that speed.
                     let given = (k == 0 && x_start > 0.0) || (k == last && x_end > 0.0);
+                    // Past the excess: a tightened grid point passes about a third of
+                    // its tightening on to the stage's inside, so the exact ratio takes
+                    // several rounds; ratio^1.5 takes one or two for about 10⁻³ of the
+                    // duration (docs/timing.md).
                     if !given {
-                        scale[k] /= ratio;
+                        scale[k] /= ratio.powf(1.5);
                     }
                 }
             }
@@ -285,8 +296,13 @@ pub fn time_optimal_with<P: Profile>(
         rounds += 1;
     };
     let optimal_duration = law.duration();
-    let samples = options.check_samples.max(2);
-    let (peak, steps) = grid_jerk(path, &grid, &law, samples, &mut states)?;
+    grid_jerk(
+        &grid,
+        &law,
+        options.check_samples == 0,
+        &mut peak,
+        &mut steps,
+    );
     let (law, worst, jerk) = match &options.jerk_limits {
         None => (
             law,

@@ -110,46 +110,85 @@ impl Stage {
 
     /// The interval of x for which some u meets every constraint; `Err` with the tag that
     /// closed it when there is none.
+    ///
+    /// g(x) = max ℓₚ(x) − min r_q(x) is convex and piecewise linear, and the feasible x are
+    /// where g ≤ 0. From each end of the x-range, Newton steps along the active pair of lines
+    /// reach the nearest root exactly: each step lands on the root of the pair's line, which
+    /// lies between the start and the root of g (g is above its tangents), and the active pair
+    /// changes at most once per line, so the walk ends in a few steps.
     pub fn feasible_x(&self) -> Result<Interval, Tag> {
-        let (mut lo, mut lo_tag) = self.x_lo;
-        let (mut hi, mut hi_tag) = self.x_hi;
-        for p in &self.lower {
-            for q in &self.upper {
-                let k = p.d - q.d;
-                let r = q.c - p.c;
-                if k > 0.0 {
-                    let x = r / k;
-                    if x < hi {
-                        hi = x;
-                        hi_tag = pair_tag(p.tag, q.tag);
-                    }
-                } else if k < 0.0 {
-                    let x = r / k;
-                    if x > lo {
-                        lo = x;
-                        lo_tag = pair_tag(p.tag, q.tag);
-                    }
-                } else if r < 0.0 {
-                    // Parallel lines crossed: empty unless by rounding.
-                    let scale = p.c.abs().max(q.c.abs());
-                    if -r > COLLAPSE * scale {
-                        return Err(pair_tag(p.tag, q.tag));
-                    }
-                }
-            }
-        }
-        if lo > hi {
-            let scale = lo.abs().max(hi.abs());
-            if lo - hi > COLLAPSE * scale + f64::MIN_POSITIVE {
+        let (x_lo, lo_tag) = self.x_lo;
+        let (x_hi, hi_tag) = self.x_hi;
+        if x_lo > x_hi {
+            let scale = x_lo.abs().max(x_hi.abs());
+            if x_lo - x_hi > COLLAPSE * scale + f64::MIN_POSITIVE {
                 return Err(lo_tag);
             }
-            lo = hi;
         }
+        let (hi, hi_tag) = self.walk(x_hi, hi_tag, true)?;
+        let (lo, _) = self.walk(x_lo.min(hi), lo_tag, false)?;
         Ok(Interval {
-            lo: lo.max(0.0),
+            lo: lo.min(hi).max(0.0),
             hi: hi.max(0.0),
             hi_tag,
         })
+    }
+
+    /// The active lower and upper lines at x and g(x).
+    #[inline]
+    fn active(&self, x: f64) -> (Option<&Line>, Option<&Line>, f64) {
+        let (mut lower, mut lo) = (None, f64::NEG_INFINITY);
+        for p in &self.lower {
+            let v = p.at(x);
+            if v > lo {
+                lo = v;
+                lower = Some(p);
+            }
+        }
+        let (mut upper, mut hi) = (None, f64::INFINITY);
+        for q in &self.upper {
+            let v = q.at(x);
+            if v < hi {
+                hi = v;
+                upper = Some(q);
+            }
+        }
+        (lower, upper, lo - hi)
+    }
+
+    /// From `x` (the range's top when `down`, its bottom otherwise) to the nearest x where
+    /// g ≤ 0, and what bounds it there.
+    fn walk(&self, mut x: f64, mut tag: Tag, down: bool) -> Result<(f64, Tag), Tag> {
+        // Each step changes the active pair; there are at most as many as lines.
+        for _ in 0..=self.lower.len() + self.upper.len() + 2 {
+            let (Some(p), Some(q), g) = self.active(x) else {
+                return Ok((x, tag));
+            };
+            let scale =
+                p.c.abs()
+                    .max(q.c.abs())
+                    .max((p.d * x).abs())
+                    .max((q.d * x).abs());
+            if g <= COLLAPSE * scale {
+                return Ok((x, tag));
+            }
+            // g rises with slope dₚ − f_q along the pair; it must fall towards the root.
+            let slope = p.d - q.d;
+            if (down && slope <= 0.0) || (!down && slope >= 0.0) {
+                return Err(pair_tag(p.tag, q.tag));
+            }
+            let next = (q.c - p.c) / slope;
+            if (down && next >= x) || (!down && next <= x) {
+                // Rounding: no progress is possible.
+                return Ok((x, tag));
+            }
+            x = next;
+            tag = pair_tag(p.tag, q.tag);
+            if (down && x < self.x_lo.0) || (!down && x > self.x_hi.0) {
+                return Err(tag);
+            }
+        }
+        Ok((x, tag))
     }
 
     /// The largest u at `x` and the constraint that names it.
