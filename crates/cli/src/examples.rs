@@ -23,11 +23,12 @@ macro_rules! shipped {
 }
 
 /// Every shipped job.
-pub const SHIPPED: [ShippedJob; 4] = shipped!(
+pub const SHIPPED: [ShippedJob; 5] = shipped!(
     "thesis-cycloid",
     "example-363-line",
     "sir1-example-1",
     "quintic-move",
+    "spline-waypoints",
 );
 
 /// The shipped job named `name`.

@@ -303,7 +303,7 @@ impl PathSpec {
 }
 
 /// A straight line.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LineSpec {
     /// The start pose.
@@ -382,7 +382,7 @@ pub struct PoseSpec {
 }
 
 /// A time law.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LawSpec {
     /// Which law.
@@ -393,6 +393,14 @@ pub struct LawSpec {
     pub start_time: Option<f64>,
     /// Trapezoidal only: each blend as a fraction of its segment's duration, in (0, 0.5].
     pub blend: Option<f64>,
+    /// Spline only: the end conditions (default not-a-knot).
+    pub boundary: Option<SplineBoundary>,
+    /// Spline only: where the knots are (default the waypoints' times).
+    pub knots: Option<SplineKnots>,
+    /// Clamped spline only: each joint's velocity at the first waypoint, rad/s (default 0).
+    pub start_velocity: Option<Vec<f64>>,
+    /// Clamped spline only: each joint's velocity at the last waypoint, rad/s (default 0).
+    pub end_velocity: Option<Vec<f64>>,
 }
 
 /// The time laws a job may name.
@@ -412,6 +420,51 @@ pub enum LawKind {
     /// Joint waypoints only: cubics through every waypoint with the heuristic via
     /// velocities, at rest at the ends.
     ViaCubic,
+    /// Joint waypoints only: the C² cubic spline through every waypoint (scipy's
+    /// `CubicSpline`), with its `boundary` and `knots`.
+    Spline,
+}
+
+impl LawKind {
+    /// The law's tag in a job (`path.law.kind`).
+    #[must_use]
+    pub const fn tag(self) -> &'static str {
+        match self {
+            Self::Cubic => "cubic",
+            Self::Quintic => "quintic",
+            Self::Harmonic => "harmonic",
+            Self::Cycloid => "cycloid",
+            Self::Trapezoidal => "trapezoidal",
+            Self::ViaCubic => "via-cubic",
+            Self::Spline => "spline",
+        }
+    }
+}
+
+/// The end conditions of a `spline` law (`path.law.boundary`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SplineBoundary {
+    /// The jerk continuous at the second and second-last waypoint (scipy's default).
+    #[default]
+    NotAKnot,
+    /// The velocities at the first and last waypoint given (`start_velocity`,
+    /// `end_velocity`; default at rest).
+    Clamped,
+    /// No acceleration at the first and last waypoint.
+    Natural,
+}
+
+/// Where a `spline` law puts its knots (`path.law.knots`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SplineKnots {
+    /// At the waypoints' `times`.
+    #[default]
+    Times,
+    /// Between the start and end time in proportion to the cumulative joint-space distance
+    /// from the first waypoint (`times` gives the start and end only).
+    ChordLength,
 }
 
 /// The obstacle: a cube and the sphere around it.

@@ -7,7 +7,8 @@ use knotpath::profiles::{ProfileError, RestToRest, RestToRestLaw};
 use crate::job::LawKind;
 
 /// The rest-to-rest kind a job's law names, `blend` the trapezoidal law's blend as a fraction
-/// of the duration; `None` for [`LawKind::ViaCubic`], which is not a rest-to-rest law.
+/// of the duration; `None` for [`LawKind::ViaCubic`] and [`LawKind::Spline`], which join all
+/// the waypoints at once and are not rest-to-rest laws.
 #[must_use]
 pub fn rest_to_rest_kind(kind: LawKind, blend: f64) -> Option<RestToRest> {
     Some(match kind {
@@ -18,7 +19,7 @@ pub fn rest_to_rest_kind(kind: LawKind, blend: f64) -> Option<RestToRest> {
         LawKind::Trapezoidal => RestToRest::Trapezoidal {
             blend_fraction: blend,
         },
-        LawKind::ViaCubic => return None,
+        LawKind::ViaCubic | LawKind::Spline => return None,
     })
 }
 
@@ -28,7 +29,8 @@ pub fn rest_to_rest_kind(kind: LawKind, blend: f64) -> Option<RestToRest> {
 ///
 /// # Errors
 /// The profile's own error for bad times or values, or for a trapezoidal blend that is not
-/// in (0, 0.5]. `None` for [`LawKind::ViaCubic`], which is not a rest-to-rest law.
+/// in (0, 0.5]. `None` for [`LawKind::ViaCubic`] and [`LawKind::Spline`], which are not
+/// rest-to-rest laws.
 pub fn rest_to_rest(
     kind: LawKind,
     (t0, tf): (f64, f64),
@@ -46,7 +48,7 @@ mod tests {
     use knotpath::profiles::Profile;
 
     #[test]
-    fn every_rest_to_rest_kind_maps_and_via_cubic_does_not() {
+    fn every_rest_to_rest_kind_maps_and_the_waypoint_laws_do_not() {
         for (kind, want) in [
             (LawKind::Cubic, RestToRest::Cubic),
             (LawKind::Quintic, RestToRest::Quintic),
@@ -61,11 +63,10 @@ mod tests {
         ] {
             assert_eq!(rest_to_rest_kind(kind, 0.25), Some(want));
         }
-        assert_eq!(rest_to_rest_kind(LawKind::ViaCubic, 0.0), None);
-        assert_eq!(
-            rest_to_rest(LawKind::ViaCubic, (0.0, 1.0), (0.0, 1.0), 0.0),
-            Ok(None)
-        );
+        for kind in [LawKind::ViaCubic, LawKind::Spline] {
+            assert_eq!(rest_to_rest_kind(kind, 0.0), None);
+            assert_eq!(rest_to_rest(kind, (0.0, 1.0), (0.0, 1.0), 0.0), Ok(None));
+        }
     }
 
     #[test]

@@ -14,11 +14,12 @@ use knotpath::pipeline::{Pipeline, SplineChoice};
 use knotpath::profiles::Profile;
 use knotpath_cli::examples::SHIPPED;
 
-const JOBS: [&str; 4] = [
+const JOBS: [&str; 5] = [
     "thesis-cycloid",
     "example-363-line",
     "sir1-example-1",
     "quintic-move",
+    "spline-waypoints",
 ];
 
 /// Plans a shipped job into a fresh directory; returns the directory and the output.
@@ -171,6 +172,58 @@ fn quintic_move_matches_the_closed_form() {
     for (i, v) in zero.translation.vector.iter().enumerate() {
         assert!((knots[0][2 + i] - v).abs() < 1e-15);
     }
+}
+
+#[test]
+fn spline_waypoints_is_the_cubic_through_its_four_waypoints() {
+    // Not-a-knot through four waypoints: each joint is the one cubic through its four angles,
+    // Lagrange's, here with its derivatives by the product rule.
+    let (dir, _) = plan("spline-waypoints");
+    let (_, rows) = csv(&read(&dir, "trajectory.csv"));
+    let times = [0.0, 1.5, 3.5, 5.0];
+    let waypoints = [
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.3, -0.2, 0.25, 0.2, -0.3, 0.35],
+        [0.5, -0.15, 0.5, 0.1, -0.45, 0.6],
+        [0.6, 0.0, 0.4, 0.3, -0.4, 0.5],
+    ];
+    // The Lagrange basis ℓᵢ(t) = Πⱼ≠ᵢ (t − tⱼ)/(tᵢ − tⱼ) and its first two derivatives.
+    let basis = |i: usize, t: f64| -> [f64; 3] {
+        let others: Vec<usize> = (0..4).filter(|&j| j != i).collect();
+        let scale: f64 = others.iter().map(|&j| times[i] - times[j]).product();
+        let [a, b, c] = [0, 1, 2].map(|k| t - times[others[k]]);
+        [
+            a * b * c / scale,
+            (b * c + a * c + a * b) / scale,
+            2.0 * (a + b + c) / scale,
+        ]
+    };
+    assert_eq!(rows.len(), 1001);
+    for row in &rows {
+        let t = row[0];
+        for j in 0..6 {
+            let mut expected = [0.0; 3];
+            for (i, w) in waypoints.iter().enumerate() {
+                let l = basis(i, t);
+                for k in 0..3 {
+                    expected[k] += w[j] * l[k];
+                }
+            }
+            for k in 0..3 {
+                let actual = row[1 + 3 * j + k];
+                assert!(
+                    (actual - expected[k]).abs() < 1e-13,
+                    "joint {} derivative {k} at {t}: {actual} vs {}",
+                    j + 1,
+                    expected[k]
+                );
+            }
+        }
+    }
+    assert_eq!(rows[1000][0], 5.0);
+    let (_, knots) = csv(&read(&dir, "knots.csv"));
+    let knot_times: Vec<f64> = knots.iter().map(|k| k[1]).collect();
+    assert_eq!(knot_times, times);
 }
 
 #[test]

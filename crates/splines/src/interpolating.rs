@@ -155,8 +155,8 @@ impl InterpolatingCubic {
     /// Several joints through the same knots at common times, one spline per joint with the
     /// same `boundary`, as a [`Trajectory`] over the knot times. `waypoints[k][j]` is joint j
     /// at `times[k]` (as for [`ViaPointTrajectory`](crate::ViaPointTrajectory)). A clamped
-    /// boundary gives every joint the same end velocities; [`trajectory_clamped`]
-    /// (Self::trajectory_clamped) gives each its own.
+    /// boundary gives every joint the same end velocities;
+    /// [`trajectory_clamped`](Self::trajectory_clamped) gives each its own.
     ///
     /// ```
     /// use knotpath_splines::{CubicBoundary, InterpolatingCubic};

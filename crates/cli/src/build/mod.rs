@@ -5,6 +5,7 @@
 mod arm;
 mod cartesian;
 mod path;
+mod spline;
 mod tracking;
 
 use knotpath::pipeline::EndStates;

@@ -10,6 +10,7 @@ use knotpath::profiles::{Profile, ProfileError, Sequence, Trajectory};
 use knotpath::splines::ViaPointTrajectory;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
+use super::spline::{build_spline, chord_length_times, spline_law};
 use crate::arm::BuiltArm;
 use crate::fields::{
     FieldError, MAX_LENGTH, MAX_TIME, MIN_INTERVAL, duration, finite, increasing, instant, length,
@@ -17,7 +18,7 @@ use crate::fields::{
 };
 use crate::job::{
     AvoidSpec, CornersSpec, Exactly, JointsSpec, LawKind, LawSpec, LineSpec, ObstacleSpec,
-    PoseSpec, ThesisCycloidSpec,
+    PoseSpec, SplineKnots, ThesisCycloidSpec,
 };
 use crate::law::rest_to_rest;
 use crate::request::{AvoidRequest, JointsRequest};
@@ -75,12 +76,16 @@ pub(super) fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, Fiel
         law.start_time.unwrap_or(0.0),
     )?;
     let blend = blend(field, law)?;
+    spline_law(field, law)?;
     let profile = rest_to_rest(law.kind, (t0, t0 + duration), (0.0, 1.0), blend)
         .map_err(|e| FieldError::new(field, e))?
         .ok_or_else(|| {
             FieldError::new(
                 format!("{field}.kind"),
-                "via-cubic joins joint waypoints; a line takes cubic, quintic, harmonic, cycloid or trapezoidal",
+                format!(
+                    "{} joins joint waypoints; a line takes cubic, quintic, harmonic, cycloid or trapezoidal",
+                    law.kind.tag()
+                ),
             )
         })?;
     let path = LinePath::new(
@@ -161,19 +166,39 @@ pub(super) fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRe
         }
     }
     let blend = blend("path.law", law)?;
-    if spec.times.len() < 2 {
-        return Err(FieldError::new(
-            "path.times",
-            format!("needs at least 2 times, got {}", spec.times.len()),
-        ));
+    let spline = spline_law("path.law", law)?;
+    let chord_length = spline.is_some_and(|s| s.knots == SplineKnots::ChordLength);
+    if chord_length {
+        if spec.times.len() != 2 {
+            return Err(FieldError::new(
+                "path.times",
+                format!(
+                    "with knots = \"chord-length\" give the start and end times only, [t0, t_last], got {} times: the waypoints' times follow from their joint-space distances",
+                    spec.times.len()
+                ),
+            ));
+        }
+        if spec.waypoints.len() < 2 {
+            return Err(FieldError::new(
+                "path.waypoints",
+                format!("needs at least 2 waypoints, got {}", spec.waypoints.len()),
+            ));
+        }
+    } else {
+        if spec.times.len() < 2 {
+            return Err(FieldError::new(
+                "path.times",
+                format!("needs at least 2 times, got {}", spec.times.len()),
+            ));
+        }
+        one_per(
+            "path.waypoints",
+            spec.waypoints.len(),
+            ("waypoints", "waypoint"),
+            spec.times.len(),
+            ("times", "time"),
+        )?;
     }
-    one_per(
-        "path.waypoints",
-        spec.waypoints.len(),
-        ("waypoints", "waypoint"),
-        spec.times.len(),
-        ("times", "time"),
-    )?;
     increasing("path.times", &spec.times)?;
     for (i, waypoint) in spec.waypoints.iter().enumerate() {
         let field = format!("path.waypoints[{i}]");
@@ -192,7 +217,14 @@ pub(super) fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRe
         arm.check_joints(waypoint)
             .map_err(|e| FieldError::new(field, e))?;
     }
-    let profiles = if law.kind == LawKind::ViaCubic {
+    let times = if chord_length {
+        chord_length_times((spec.times[0], spec.times[1]), &spec.waypoints)?
+    } else {
+        spec.times.clone()
+    };
+    let profiles = if let Some(spline) = spline {
+        build_spline(spline, law, &times, &spec.waypoints, joints)?.into_boxed()
+    } else if law.kind == LawKind::ViaCubic {
         let trajectory = ViaPointTrajectory::with_heuristic(&spec.times, &spec.waypoints)
             .map_err(|e| FieldError::new("path", e))?;
         trajectory.into_trajectory().into_boxed()
@@ -218,7 +250,7 @@ pub(super) fn build_joints(spec: &JointsSpec, arm: &BuiltArm) -> Result<JointsRe
         Trajectory::new(profiles).map_err(|e| FieldError::new("path.waypoints", e))?
     };
     Ok(JointsRequest {
-        times: spec.times.clone(),
+        times,
         waypoints: spec.waypoints.clone(),
         law: law.kind,
         profiles,
