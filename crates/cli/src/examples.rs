@@ -23,12 +23,13 @@ macro_rules! shipped {
 }
 
 /// Every shipped job.
-pub const SHIPPED: [ShippedJob; 5] = shipped!(
+pub const SHIPPED: [ShippedJob; 6] = shipped!(
     "thesis-cycloid",
     "thesis-cycloid-timed",
     "example-363-line",
     "sir1-example-1",
     "quintic-move",
+    "spline-waypoints",
 );
 
 /// The shipped job named `name`.
