@@ -8,10 +8,10 @@ use knotpath::avoidance::{Adjustment, plan_points};
 use knotpath::cartesian::{CartesianPath, Deviation};
 use knotpath::kinematics::{Arm, exceeds};
 use knotpath::pipeline::OutputChecks;
-use knotpath::pipeline::{MOTOR_LIMIT_MARGIN, motor_rate_limits};
+use knotpath::pipeline::{ARM_LIMIT_MARGIN, MOTOR_LIMIT_MARGIN, motor_rate_limits};
 use knotpath::profiles::Limits;
 use knotpath::profiles::Trajectory;
-use knotpath::timing::{TimeScaling, TimingOptions, time_optimal};
+use knotpath::timing::{TimeScaling, TimingOptions, time_optimal_with};
 use knotpath::tracking::track;
 
 use crate::arm::{BuiltArm, JobArm, Motors};
@@ -81,6 +81,8 @@ pub fn check_reach(request: &Request) -> Result<(), FieldError> {
         Motion::Cartesian(c) => request.arm.object().check_cartesian(c),
         // The waypoints' limits were checked when the request was built; their laws' rates
         // are checked at the instants the export samples.
+        // Time-scaled, the waypoints' own law is replaced: its rates are not the export's.
+        Motion::Joints(_) if request.timing.is_some() => Ok(()),
         Motion::Joints(j) => law_rates(&request.arm, &j.profiles, request.rate),
         Motion::Avoid(request_avoid) => match request.arm.sir1() {
             Some(arm) => {
@@ -217,27 +219,27 @@ pub fn plan(request: Request) -> Result<JobPlan, PlanError> {
     Ok(plan)
 }
 
-/// `profiles` time-scaled within the arm's velocity and acceleration limits, the motors'
-/// (less [`MOTOR_LIMIT_MARGIN`]) where lower, with a line for the report.
+/// `profiles` time-scaled within the arm's velocity and acceleration limits (less
+/// [`ARM_LIMIT_MARGIN`]), the motors' (less [`MOTOR_LIMIT_MARGIN`]) where lower, with a line
+/// for the report. `breakpoints` are the times where the law's pieces join (the waypoints'),
+/// put on the grid.
 fn time_scaled(
     arm: &BuiltArm,
     profiles: Trajectory,
+    breakpoints: &[f64],
     options: &TimingOptions,
     tracking: Option<&Motors>,
     report: &mut String,
 ) -> Result<Trajectory, PlanError> {
     let motor_limits = tracking.map(|(motors, settings)| motor_rate_limits(motors, settings));
     let mut limits = Vec::with_capacity(profiles.len());
+    let (arm_velocity, arm_acceleration) = (arm.velocity_limits(), arm.acceleration_limits());
     for joint in 0..profiles.len() {
         let motor = motor_limits.as_ref().and_then(|m| m.get(joint).copied());
-        let velocity = [
-            arm.velocity_limits().get(joint).copied(),
-            motor.map(|m| m.0),
-        ];
-        let acceleration = [
-            arm.acceleration_limits().get(joint).copied(),
-            motor.map(|m| m.1),
-        ];
+        let keep = 1.0 - ARM_LIMIT_MARGIN;
+        let own = |limits: &[f64]| limits.get(joint).map(|l| keep * l);
+        let velocity = [own(&arm_velocity), motor.map(|m| m.0)];
+        let acceleration = [own(&arm_acceleration), motor.map(|m| m.1)];
         let least = |v: [Option<f64>; 2]| v.into_iter().flatten().reduce(f64::min);
         let (Some(velocity), Some(acceleration)) = (least(velocity), least(acceleration)) else {
             return Err(FieldError::new(
@@ -254,13 +256,14 @@ fn time_scaled(
             acceleration,
         });
     }
-    let scaling = time_optimal(&profiles, &limits, options).map_err(|e| {
-        PlanError::Failure(PlanFailure {
-            stage: "the time scaling",
-            field: Some("timing"),
-            message: e.to_string(),
-        })
-    })?;
+    let scaling =
+        time_optimal_with(&profiles, &limits, breakpoints, &[], options).map_err(|e| {
+            PlanError::Failure(PlanFailure {
+                stage: "the time scaling",
+                field: Some("timing"),
+                message: e.to_string(),
+            })
+        })?;
     let r = scaling.report();
     let _ = writeln!(
         report,
@@ -321,7 +324,14 @@ fn plan_joints(
         request.law
     );
     let profiles = match timing {
-        Some(options) => time_scaled(arm, request.profiles, options, tracking, &mut report)?,
+        Some(options) => time_scaled(
+            arm,
+            request.profiles,
+            &request.times,
+            options,
+            tracking,
+            &mut report,
+        )?,
         None => request.profiles,
     };
     track_into(&mut report, &profiles, tracking)?;
@@ -399,7 +409,8 @@ fn plan_avoid(
     let _ = writeln!(report, "planned path: {}", plan.verification);
     let mut profiles = plan.trajectory.trajectory().clone().into_boxed();
     if let Some(options) = timing {
-        profiles = time_scaled(built, profiles, options, tracking, &mut report)?;
+        let times: Vec<f64> = plan.via_points.iter().map(|v| v.time).collect();
+        profiles = time_scaled(built, profiles, &times, options, tracking, &mut report)?;
     }
     track_into(&mut report, &profiles, tracking)?;
     Ok(JobPlan {

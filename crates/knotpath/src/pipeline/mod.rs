@@ -51,7 +51,7 @@ pub use report::{JointSummary, PipelineReport, PlannedPath};
 pub use spline::{JointSpline, SplineChoice};
 #[cfg(feature = "tracking")]
 pub use timing::motor_rate_limits;
-pub use timing::{LimitSource, MOTOR_LIMIT_MARGIN, TimedPath, TimingSummary};
+pub use timing::{ARM_LIMIT_MARGIN, LimitSource, MOTOR_LIMIT_MARGIN, TimedPath, TimingSummary};
 
 use knotpath_cartesian::{
     CartesianError, CartesianPath, Deviation, JointPeak, Knot, Settings, SingularityPass,

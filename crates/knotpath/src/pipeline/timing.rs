@@ -16,10 +16,15 @@ use super::{JointSpline, PipelineError};
 /// check's slack and the tracker's rounding never meet a limit.
 pub const MOTOR_LIMIT_MARGIN: f64 = 1e-3;
 
+/// The share of the arm's own velocity and acceleration limits the time scaling leaves
+/// unused (10⁻⁴): the law meets its limits within a relative slack of 10⁻⁶ at the checked
+/// instants, and samples taken elsewhere (an export at its own rate) must not pass the arm's.
+pub const ARM_LIMIT_MARGIN: f64 = 1e-4;
+
 /// Where a time scaling's limits came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LimitSource {
-    /// The arm's velocity and acceleration limits.
+    /// The arm's velocity and acceleration limits (less [`ARM_LIMIT_MARGIN`]).
     Arm,
     /// The motors' (less [`MOTOR_LIMIT_MARGIN`]), where lower than the arm's.
     Motors,
@@ -107,8 +112,8 @@ impl fmt::Display for TimingSummary {
     }
 }
 
-/// Each joint's velocity and acceleration limits: the arm's, or the motors' less
-/// [`MOTOR_LIMIT_MARGIN`] where lower.
+/// Each joint's velocity and acceleration limits: the arm's less [`ARM_LIMIT_MARGIN`], or the
+/// motors' less [`MOTOR_LIMIT_MARGIN`] where lower.
 ///
 /// # Errors
 /// [`PipelineError::NoRateLimit`] for a joint with neither.
@@ -122,8 +127,9 @@ pub(crate) fn rate_limits<A: Arm>(
     #[cfg(feature = "tracking")]
     let motor_limits = motors.map(|(m, settings)| motor_rate_limits(m, settings));
     for joint in 0..joints {
-        let mut v = arm.velocity_limits().get(joint).copied();
-        let mut a = arm.acceleration_limits().get(joint).copied();
+        let keep = 1.0 - ARM_LIMIT_MARGIN;
+        let mut v = arm.velocity_limits().get(joint).map(|v| keep * v);
+        let mut a = arm.acceleration_limits().get(joint).map(|a| keep * a);
         let mut source = LimitSource::Arm;
         #[cfg(feature = "tracking")]
         if let Some(Some(&(mv, ma))) = motor_limits.as_ref().map(|m| m.get(joint)) {
