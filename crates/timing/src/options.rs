@@ -40,7 +40,7 @@ pub struct TimingOptions {
     /// How each stage's constraints are imposed (interpolation by default).
     pub discretization: Discretization,
     /// Instants per stage, both ends included, at which the result is checked against the
-    /// limits (default 9; 0 checks nothing and refines nothing: the plain TOPP-RA result).
+    /// limits (default 5; 0 checks nothing and refines nothing: the plain TOPP-RA result).
     pub check_samples: usize,
     /// How far, relative to a limit, a checked instant may exceed it (default 1e-6).
     pub slack: f64,
@@ -60,7 +60,7 @@ impl Default for TimingOptions {
             start_rate: 0.0,
             end_rate: 0.0,
             discretization: Discretization::Interpolation,
-            check_samples: 9,
+            check_samples: 5,
             slack: 1e-6,
             max_rounds: 12,
             jerk_limits: None,

@@ -144,10 +144,10 @@ impl TimeScaling {
 ///
 /// **What holds between grid points.** The grid law meets the limits exactly at the grid
 /// points (at both ends of every stage, with interpolation). Between them the path's
-/// derivatives change, so the result is then checked at `check_samples` instants per stage,
-/// and wherever a check exceeds a limit by more than `slack` (relative) the limits at that
-/// stage's ends are tightened by the excess and the problem solved again, up to
-/// `max_rounds` times. The result meets every limit within the slack at every checked
+/// derivatives change, so the result is then checked at `check_samples` values of s per
+/// stage, and wherever a check exceeds a limit by a ratio r beyond 1 + `slack` the limits at
+/// that stage's ends are divided by r^1.5 and the problem solved again, up to `max_rounds`
+/// times. The result meets every limit within the slack at every checked
 /// instant, or the call fails with [`TimingError::LimitsNotMet`].
 ///
 /// # Errors
