@@ -371,7 +371,9 @@ fn smooth<P: Profile>(
     options: &TimingOptions,
     states: &mut [State],
 ) -> Result<(TimeLaw, Option<Excess>, JerkReport), TimingError> {
-    let count = options.check_samples.max(2) * (grid.s.len() - 1) + 1;
+    // The smoothed law is checked in time, four times as densely as the stages are in s:
+    // its jerk steps wherever s̈ steps a half window away, anywhere between grid times.
+    let count = 4 * options.check_samples.max(2) * (grid.s.len() - 1) + 1;
     let mut jerk = vec![0.0; grid.joints];
     // A step Δq̈ spread over w gives a jerk of about Δq̈/w.
     let mut window = steps
