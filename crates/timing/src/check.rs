@@ -77,7 +77,6 @@ impl Worst {
 /// Every joint's velocity and acceleration over its limit (and each speed limit's) at path
 /// parameter `s` moving with (ṡ, s̈), from the path's derivatives there (`states`, with
 /// respect to s) and the speed limits' |dp/ds| (`rates`); the worst kept in `worst`.
-#[allow(clippy::too_many_arguments)]
 fn rates_from(
     states: &[State],
     rates: &[f64],
@@ -114,6 +113,7 @@ fn rates_from(
 }
 
 /// [`rates_from`] with the path evaluated at `s`.
+#[allow(clippy::too_many_arguments)]
 fn rates_at<P: Profile>(
     path: &Trajectory<P>,
     grid: &GridPath,
