@@ -128,17 +128,22 @@ pub(crate) fn rate_limits<A: Arm>(
     let motor_limits = motors.map(|(m, settings)| motor_rate_limits(m, settings));
     for joint in 0..joints {
         let keep = 1.0 - ARM_LIMIT_MARGIN;
-        let mut v = arm.velocity_limits().get(joint).map(|v| keep * v);
-        let mut a = arm.acceleration_limits().get(joint).map(|a| keep * a);
-        let mut source = LimitSource::Arm;
+        let v = arm.velocity_limits().get(joint).map(|v| keep * v);
+        let a = arm.acceleration_limits().get(joint).map(|a| keep * a);
+        let source = LimitSource::Arm;
         #[cfg(feature = "tracking")]
-        if let Some(Some(&(mv, ma))) = motor_limits.as_ref().map(|m| m.get(joint)) {
-            if v.is_none_or(|v| mv < v) || a.is_none_or(|a| ma < a) {
-                source = LimitSource::Motors;
-            }
-            v = Some(v.map_or(mv, |v| v.min(mv)));
-            a = Some(a.map_or(ma, |a| a.min(ma)));
-        }
+        let (v, a, source) = match motor_limits.as_ref().and_then(|m| m.get(joint)) {
+            Some(&(mv, ma)) => (
+                Some(v.map_or(mv, |v| v.min(mv))),
+                Some(a.map_or(ma, |a| a.min(ma))),
+                if v.is_none_or(|v| mv < v) || a.is_none_or(|a| ma < a) {
+                    LimitSource::Motors
+                } else {
+                    source
+                },
+            ),
+            None => (v, a, source),
+        };
         let (Some(velocity), Some(acceleration)) = (v, a) else {
             return Err(PipelineError::NoRateLimit { joint });
         };
