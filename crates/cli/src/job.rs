@@ -531,6 +531,8 @@ pub struct TimingSpec {
     /// Per joint, the largest |jerk|, rad/s^3 (default none: the acceleration steps at the
     /// grid points); the motion is smoothed until it holds.
     pub jerk_limits: Option<Vec<f64>>,
+    /// The largest tool speed, m/s (a Cartesian path only; default none).
+    pub tool_speed: Option<f64>,
 }
 
 /// How a motion is timed.

@@ -117,10 +117,49 @@ fn timing_fields_are_checked() {
             "mode = \"optimal\"\njerk_limits = [1.0]",
             "timing.jerk_limits",
         ),
+        (
+            "mode = \"optimal\"",
+            "mode = \"optimal\"\ntool_speed = -1.0",
+            "timing.tool_speed",
+        ),
+        // Joint waypoints have no Cartesian path whose tool speed is limited.
+        (
+            "mode = \"optimal\"",
+            "mode = \"optimal\"\ntool_speed = 0.1",
+            "only a Cartesian path",
+        ),
     ] {
         let job = JOB.replace(from, to);
         let (code, _, stderr, _dir) = run(&job, &["check", "job.toml"]);
         assert_eq!(code, Some(3), "{to}: {stderr}");
         assert!(stderr.contains(fragment), "{fragment}: {stderr}");
     }
+}
+
+/// The shipped time-scaled thesis job with a tool speed limit below the tool's peak: the
+/// motion takes longer, and the report still ends with the duration.
+#[test]
+fn a_tool_speed_limit_slows_a_cartesian_path() {
+    let shipped = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/jobs/thesis-cycloid-timed.toml"),
+    )
+    .expect("the shipped job");
+    let duration = |job: &str| -> f64 {
+        let (code, _, stderr, dir) = run(job, &["plan", "job.toml", "--out", "out"]);
+        assert_eq!(code, Some(0), "{stderr}");
+        let report = std::fs::read_to_string(dir.path().join("out/report.txt")).expect("report");
+        report
+            .lines()
+            .find_map(|l| l.strip_prefix("duration: "))
+            .and_then(|l| l.split(' ').next())
+            .and_then(|d| d.parse().ok())
+            .expect("a duration line")
+    };
+    let free = duration(&shipped);
+    let slow = duration(&shipped.replace(
+        "mode = \"optimal\"",
+        "mode = \"optimal\"\ntool_speed = 0.001",
+    ));
+    assert!(slow > free * 1.5, "{slow} vs {free}");
 }

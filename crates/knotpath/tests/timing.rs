@@ -72,3 +72,55 @@ fn the_thesis_case_time_scaled_to_its_motors_is_tracked_within_a_step() {
         summary.duration
     );
 }
+
+/// A tool speed limit: half the tool's peak speed on the thesis case's own timing. The
+/// time-scaled tool (the forward kinematics of the exported trajectory, differenced in time)
+/// stays within it, and reaches it.
+#[test]
+fn a_tool_speed_limit_holds_on_the_time_scaled_tool() {
+    let (arm, path) = (thesis_arm(), ThesisCycloid::thesis());
+    let tool = |q: &[f64; 6]| arm.tool_pose(q).translation.vector;
+    let speed_of = |positions: &dyn Fn(f64, &mut [f64; 6]), t0: f64, t1: f64| {
+        let n = 20_011;
+        let h = (t1 - t0) / n as f64;
+        let (mut q0, mut q1) = ([0.0; 6], [0.0; 6]);
+        let mut peak = 0.0_f64;
+        for k in 0..n {
+            positions(t0 + k as f64 * h, &mut q0);
+            positions(t0 + (k + 1) as f64 * h, &mut q1);
+            peak = peak.max((tool(&q1) - tool(&q0)).norm() / h);
+        }
+        peak
+    };
+    let own = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
+        .plan()
+        .unwrap();
+    let splines = &own.splines;
+    let own_peak = speed_of(
+        &|t, q| splines.positions_into(t, q).unwrap(),
+        splines.start_time(),
+        splines.end_time(),
+    );
+    let limit = 0.5 * own_peak;
+    let plan = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
+        .time_scaling(TimingOptions::default())
+        .tool_speed_limit(limit)
+        .plan()
+        .unwrap();
+    let timed = &plan.timed.as_ref().unwrap().trajectory;
+    let peak = speed_of(
+        &|t, q| timed.positions_into(t, q).unwrap(),
+        timed.start_time(),
+        timed.end_time(),
+    );
+    eprintln!(
+        "tool speed: own timing {own_peak:.6e} m/s, limit {limit:.6e}, time-scaled {peak:.6e} m/s in {} s",
+        timed.duration()
+    );
+    assert!(peak <= limit * (1.0 + 1e-4), "{peak} > {limit}");
+    assert!(peak >= limit * 0.999, "{peak} well below {limit}");
+    let summary = plan.report.timing.as_ref().unwrap();
+    assert_eq!(summary.sources, vec![LimitSource::Arm; 6]);
+}

@@ -83,7 +83,7 @@ pub struct SpeedLimit<'a> {
     /// The largest speed, in the quantity's unit per s.
     pub limit: f64,
     /// The quantity's rate at the path's own pace, at the path's own time.
-    pub rate: &'a (dyn Fn(f64) -> f64 + Sync),
+    pub rate: &'a dyn Fn(f64) -> f64,
 }
 
 impl std::fmt::Debug for SpeedLimit<'_> {

@@ -42,6 +42,8 @@ pub struct CartesianRequest {
     pub check_samples: usize,
     /// The time scaling, if any (`[timing] mode = "optimal"`).
     pub timing: Option<TimingOptions>,
+    /// The tool speed limit of the time scaling, m/s.
+    pub tool_speed: Option<f64>,
 }
 
 /// What the pipeline gives for a Cartesian path.

@@ -31,6 +31,9 @@ where
     }
     if let Some(options) = &request.timing {
         pipeline = pipeline.time_scaling(options.clone());
+        if let Some(limit) = request.tool_speed {
+            pipeline = pipeline.tool_speed_limit(limit);
+        }
     }
     let plan = pipeline.plan().map_err(|e| {
         let on = |stage, field| {

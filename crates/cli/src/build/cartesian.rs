@@ -72,6 +72,7 @@ pub(super) fn cartesian(
         checks,
         check_samples,
         timing: None,
+        tool_speed: None,
     })
 }
 

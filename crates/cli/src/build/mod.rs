@@ -16,7 +16,7 @@ use self::arm::build_arm;
 use self::cartesian::cartesian;
 pub use self::cartesian::{DEFAULT_ORIENTATION_TOLERANCE, MAX_JOB_CHECK_SAMPLES, MAX_JOB_KNOTS};
 use self::path::{build_avoid, build_corners, build_cycloid, build_joints, build_line};
-use self::timing::build_timing;
+use self::timing::{build_timing, build_tool_speed};
 use self::tracking::build_tracking;
 pub use crate::fields::{FieldError, MAX_LENGTH, MAX_TIME, MIN_INTERVAL, MIN_TOLERANCE};
 use crate::job::{Job, PathSpec};
@@ -105,8 +105,19 @@ pub fn build(job: &Job, default_name: &str) -> Result<Request, FieldError> {
             format!("only an `avoid` path plans around an obstacle (path.kind = {path_kind})"),
         ));
     }
-    if let Motion::Cartesian(c) = &mut motion {
-        c.timing.clone_from(&timing);
+    let tool_speed = build_tool_speed(job.timing.as_ref())?;
+    match &mut motion {
+        Motion::Cartesian(c) => {
+            c.timing.clone_from(&timing);
+            c.tool_speed = tool_speed;
+        }
+        _ if tool_speed.is_some() => {
+            return Err(FieldError::new(
+                "timing.tool_speed",
+                format!("only a Cartesian path's tool speed is limited (path.kind = {path_kind})"),
+            ));
+        }
+        _ => {}
     }
     let (t0, tf) = motion.interval();
     let tracking = job

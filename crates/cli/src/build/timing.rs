@@ -5,6 +5,21 @@ use knotpath::timing::{MAX_GRID_POINTS, TimingOptions};
 use crate::fields::FieldError;
 use crate::job::{TimingMode, TimingSpec};
 
+/// The tool speed limit `spec` asks for, m/s, checked: positive and finite.
+///
+/// # Errors
+/// A [`FieldError`] on `timing.tool_speed`.
+pub(super) fn build_tool_speed(spec: Option<&TimingSpec>) -> Result<Option<f64>, FieldError> {
+    match spec.and_then(|s| s.tool_speed) {
+        Some(v) if v.is_finite() && v > 0.0 => Ok(Some(v)),
+        Some(v) => Err(FieldError::new(
+            "timing.tool_speed",
+            format!("must be positive and finite (m/s), got {v}"),
+        )),
+        None => Ok(None),
+    }
+}
+
 /// The time scaling `spec` asks for, `None` for the path's own time law.
 ///
 /// # Errors
@@ -21,6 +36,7 @@ pub(super) fn build_timing(
         for (field, given) in [
             ("timing.grid_points", spec.grid_points.is_some()),
             ("timing.jerk_limits", spec.jerk_limits.is_some()),
+            ("timing.tool_speed", spec.tool_speed.is_some()),
         ] {
             if given {
                 return Err(FieldError::new(

@@ -128,6 +128,7 @@ pub struct Pipeline<'a, A: Arm, P: ?Sized> {
     checks: OutputChecks,
     check_samples: usize,
     timing: Option<TimingOptions>,
+    tool_speed: Option<f64>,
     #[cfg(feature = "tracking")]
     motors: Option<(Vec<StepperMotor>, TrackingSettings)>,
 }
@@ -163,6 +164,7 @@ where
             checks: OutputChecks::default(),
             check_samples: SPLINE_CHECK_SAMPLES,
             timing: None,
+            tool_speed: None,
             #[cfg(feature = "tracking")]
             motors: None,
         }
@@ -218,6 +220,15 @@ where
     #[must_use]
     pub fn time_scaling(mut self, options: TimingOptions) -> Self {
         self.timing = Some(options);
+        self
+    }
+
+    /// With [`time_scaling`](Self::time_scaling), also keep the tool's speed within `limit`,
+    /// m/s: the speed of the splines' tool (their forward kinematics, by a central difference
+    /// of 10⁻⁶ of the span in the path's own time), times the pace dτ/dt.
+    #[must_use]
+    pub fn tool_speed_limit(mut self, limit: f64) -> Self {
+        self.tool_speed = Some(limit);
         self
     }
 
@@ -377,7 +388,23 @@ where
                     #[cfg(feature = "tracking")]
                     self.motors.as_ref(),
                 )?;
-                let timed = timing::scale(&splines, &limits, options)?;
+                let (start, end) = (splines.start_time(), splines.end_time());
+                let h = 1e-6 * (end - start);
+                let tool = |t: f64| {
+                    let mut q = A::Joints::default();
+                    for (x, s) in q.as_mut().iter_mut().zip(splines.iter()) {
+                        *x = s.position(t);
+                    }
+                    self.arm.tool_pose(&q).translation.vector
+                };
+                let rate = |tau: f64| {
+                    let (a, b) = ((tau - h).max(start), (tau + h).min(end));
+                    ((tool(b) - tool(a)) / (b - a)).norm()
+                };
+                let tool = self
+                    .tool_speed
+                    .map(|limit| knotpath_timing::SpeedLimit { limit, rate: &rate });
+                let timed = timing::scale(&splines, &limits, tool.as_slice(), options)?;
                 let summary = timing::summary(&timed, limits, sources, splines.duration());
                 Some((timed, summary))
             }

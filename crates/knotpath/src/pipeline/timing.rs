@@ -5,7 +5,9 @@ use std::fmt;
 
 use knotpath_kinematics::Arm;
 use knotpath_profiles::{Limits, Trajectory};
-use knotpath_timing::{Excess, Retimed, Smoothing, TimeScaling, TimingOptions, time_optimal_with};
+use knotpath_timing::{
+    Excess, Retimed, Smoothing, SpeedLimit, TimeScaling, TimingOptions, time_optimal_with,
+};
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{StepperMotor, TrackingSettings};
 
@@ -185,6 +187,7 @@ pub fn motor_rate_limits(motors: &[StepperMotor], settings: &TrackingSettings) -
 pub(crate) fn scale(
     splines: &Trajectory<JointSpline>,
     limits: &[Limits],
+    speeds: &[SpeedLimit<'_>],
     options: &TimingOptions,
 ) -> Result<TimedPath, PipelineError> {
     let mut breakpoints: Vec<f64> = splines
@@ -193,7 +196,7 @@ pub(crate) fn scale(
         .collect();
     breakpoints.sort_by(f64::total_cmp);
     breakpoints.dedup();
-    let scaling = time_optimal_with(splines, limits, &breakpoints, &[], options)?;
+    let scaling = time_optimal_with(splines, limits, &breakpoints, speeds, options)?;
     let trajectory = scaling.apply(splines.clone())?;
     Ok(TimedPath {
         scaling,
