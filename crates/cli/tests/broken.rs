@@ -7,20 +7,7 @@ mod common;
 use common::knotpath_in;
 
 /// A valid job (Example 363's line) that the cases below break one way each.
-const LINE: &str = r#"[arm]
-model = "planar-2r"
-lengths = [0.25, 0.25]
-elbow = "down"
-
-[path]
-kind = "line"
-start = { position = [0.41122, 0.2636321464, 0.0] }
-end = { position = [-0.028188, 0.37782549744, 0.0] }
-law = { kind = "cubic", duration = 10.0 }
-
-[tolerances]
-position = 5e-4
-"#;
+const LINE: &str = common::EXAMPLE_363_LINE;
 
 /// A valid joint-space job on the PUMA 560.
 const JOINTS: &str = r#"[arm]

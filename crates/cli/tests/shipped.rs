@@ -438,12 +438,7 @@ fn default_output_directory_is_named_after_the_job() {
 fn thesis_cycloid_timed_is_tracked_by_its_motors() {
     let (_dir, _) = plan("thesis-cycloid-timed");
     let report = read(&_dir, "report.txt");
-    let duration: f64 = report
-        .lines()
-        .find_map(|l| l.strip_prefix("duration: "))
-        .and_then(|l| l.split(' ').next())
-        .and_then(|d| d.parse().ok())
-        .expect("a duration line");
+    let duration: f64 = common::duration_of(&report);
     // Slower than the thesis's 0.99 s: its motors give a fiftieth of what its splines ask.
     assert!(duration > 3.0 && duration < 5.0, "{duration}");
     let motors: Vec<&str> = report.lines().filter(|l| l.contains("motor: ")).collect();

@@ -307,22 +307,9 @@ fn spline_fields_are_refused_where_they_do_not_belong() {
         ],
     );
     // A line is no waypoint path.
-    let line = r#"[arm]
-model = "planar-2r"
-lengths = [0.25, 0.25]
-elbow = "down"
-
-[path]
-kind = "line"
-start = { position = [0.41122, 0.2636321464, 0.0] }
-end = { position = [-0.028188, 0.37782549744, 0.0] }
-law = { kind = "spline", duration = 10.0 }
-
-[tolerances]
-position = 5e-4
-"#;
+    let line = common::EXAMPLE_363_LINE.replace("kind = \"cubic\"", "kind = \"spline\"");
     invalid(
-        line,
+        &line,
         &[
             "invalid field `path.law.kind`",
             "spline joins joint waypoints",
@@ -330,7 +317,7 @@ position = 5e-4
     );
     invalid(
         &replace(
-            line,
+            &line,
             "kind = \"spline\"",
             "kind = \"cubic\", boundary = \"natural\"",
         ),

@@ -49,12 +49,7 @@ fn joint_waypoints_are_time_scaled_within_the_arms_limits() {
     assert_eq!(code, Some(0), "{stderr}");
     let read = |file: &str| std::fs::read_to_string(dir.path().join("out").join(file)).expect(file);
     let report = read("report.txt");
-    let duration: f64 = report
-        .lines()
-        .find_map(|l| l.strip_prefix("duration: "))
-        .and_then(|l| l.split(' ').next())
-        .and_then(|d| d.parse().ok())
-        .expect("a duration line");
+    let duration: f64 = common::duration_of(&report);
     assert!(report.contains("time scaling: "), "{report}");
     // Faster than the waypoints' own 5 s: the limits allow it.
     assert!(duration < 5.0, "{duration}");
@@ -149,12 +144,7 @@ fn a_tool_speed_limit_slows_a_cartesian_path() {
         let (code, _, stderr, dir) = run(job, &["plan", "job.toml", "--out", "out"]);
         assert_eq!(code, Some(0), "{stderr}");
         let report = std::fs::read_to_string(dir.path().join("out/report.txt")).expect("report");
-        report
-            .lines()
-            .find_map(|l| l.strip_prefix("duration: "))
-            .and_then(|l| l.split(' ').next())
-            .and_then(|d| d.parse().ok())
-            .expect("a duration line")
+        common::duration_of(&report)
     };
     let free = duration(&shipped);
     let slow = duration(&shipped.replace(

@@ -194,29 +194,7 @@ fn a_circle_under_velocity_limits_takes_four_root_two_over_v() {
 /// rate unrelated to the grid.
 #[test]
 fn the_scaled_trajectory_is_the_path_in_new_time() {
-    let path = Trajectory::new(vec![
-        Warped {
-            q0: 0.0,
-            d: 1.0,
-            c: 0.5,
-        },
-        Warped {
-            q0: 1.0,
-            d: -2.0,
-            c: -0.3,
-        },
-    ])
-    .unwrap();
-    let limits = [
-        Limits {
-            velocity: 1.0,
-            acceleration: 2.0,
-        },
-        Limits {
-            velocity: 1.5,
-            acceleration: 3.0,
-        },
-    ];
+    let (path, limits) = (common::two_warped(), common::TWO_LIMITS);
     let scaling = time_optimal(&path, &limits, &options(500)).unwrap();
     let moving = scaling.apply(path.clone()).unwrap();
     assert_eq!(moving.start_time(), 0.0);

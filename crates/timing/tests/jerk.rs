@@ -4,36 +4,11 @@
 
 mod common;
 
-use common::{Warped, worst_ratios};
-use knotpath_profiles::{Limits, Profile, Trajectory};
+use common::worst_ratios;
+use knotpath_profiles::{Profile, Trajectory};
 use knotpath_timing::{TimingOptions, time_optimal};
 
-fn path() -> Trajectory<Warped> {
-    Trajectory::new(vec![
-        Warped {
-            q0: 0.0,
-            d: 1.0,
-            c: 0.5,
-        },
-        Warped {
-            q0: 1.0,
-            d: -2.0,
-            c: -0.3,
-        },
-    ])
-    .unwrap()
-}
-
-const LIMITS: [Limits; 2] = [
-    Limits {
-        velocity: 1.0,
-        acceleration: 2.0,
-    },
-    Limits {
-        velocity: 1.5,
-        acceleration: 3.0,
-    },
-];
+use common::{TWO_LIMITS as LIMITS, two_warped as path};
 
 /// The largest |Δq̈/Δt| of each joint over steps of `h` across the whole motion: a jerk
 /// measured from the accelerations alone.

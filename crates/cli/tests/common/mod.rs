@@ -61,3 +61,29 @@ pub fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
         .collect();
     (header, rows)
 }
+
+/// A valid job (Example 363's line, cubic, 10 s) that tests change one way each.
+pub const EXAMPLE_363_LINE: &str = r#"[arm]
+model = "planar-2r"
+lengths = [0.25, 0.25]
+elbow = "down"
+
+[path]
+kind = "line"
+start = { position = [0.41122, 0.2636321464, 0.0] }
+end = { position = [-0.028188, 0.37782549744, 0.0] }
+law = { kind = "cubic", duration = 10.0 }
+
+[tolerances]
+position = 5e-4
+"#;
+
+/// The seconds of a report's `duration: D s` line.
+pub fn duration_of(report: &str) -> f64 {
+    report
+        .lines()
+        .find_map(|l| l.strip_prefix("duration: "))
+        .and_then(|l| l.split(' ').next())
+        .and_then(|d| d.parse().ok())
+        .expect("a duration line")
+}

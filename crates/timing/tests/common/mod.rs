@@ -35,6 +35,35 @@ impl Profile for Warped {
     }
 }
 
+/// Two warped lines of different lengths, warps and directions.
+pub fn two_warped() -> Trajectory<Warped> {
+    Trajectory::new(vec![
+        Warped {
+            q0: 0.0,
+            d: 1.0,
+            c: 0.5,
+        },
+        Warped {
+            q0: 1.0,
+            d: -2.0,
+            c: -0.3,
+        },
+    ])
+    .unwrap()
+}
+
+/// Limits for [`two_warped`].
+pub const TWO_LIMITS: [Limits; 2] = [
+    Limits {
+        velocity: 1.0,
+        acceleration: 2.0,
+    },
+    Limits {
+        velocity: 1.5,
+        acceleration: 3.0,
+    },
+];
+
 /// One coordinate of a circle of radius `r` run once in the clock's unit time:
 /// r·cos(2πτ + phase).
 #[derive(Debug, Clone)]
