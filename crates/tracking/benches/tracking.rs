@@ -1,5 +1,6 @@
 //! Tracking a 1 s, 6-joint trajectory at the full pulse rate (20 kHz step times, 20 001 per
-//! joint), the target being <= 3 ms; and the thesis's own joint trajectory.
+//! joint), the target being <= 3 ms; and the thesis's own joint trajectory, without and
+//! with a settle time.
 #![allow(missing_docs)]
 
 #[path = "../tests/common/mod.rs"]
@@ -64,6 +65,15 @@ fn bench(c: &mut Criterion) {
     c.bench_function("thesis joints (Procedure 1), 0.99 s at 20 kHz", |b| {
         b.iter(|| track(black_box(&thesis), &motors, &recorded).expect("tracks"))
     });
+    // With a settle time: the motors brake for their splines' rests (the look-ahead at work).
+    let settling = TrackingSettings {
+        settle_time: 0.5,
+        ..TrackingSettings::default()
+    };
+    c.bench_function(
+        "thesis joints (Procedure 1), 0.99 s + 0.5 s settle at 20 kHz",
+        |b| b.iter(|| track(black_box(&thesis), &motors, &settling).expect("tracks")),
+    );
 }
 
 criterion_group!(benches, bench);

@@ -1,7 +1,8 @@
 //! The thesis's case end to end: the cycloid's knots (knotpath-cartesian), a Procedure 1
 //! spline per joint (knotpath-splines), tracked by the Table IV motor behind each PUMA 560
 //! gear. Prints each motor's joint-side limits, each joint's report, and the peak joint speed
-//! and acceleration of the splines against those limits.
+//! and acceleration of the splines against those limits: without a settle time, with 0.5 s
+//! of it, and with 0.5 s and the look-ahead off (the overshoot it prevents).
 //!
 //! `cargo run --release -p knotpath-tracking --example thesis_tracking`
 
@@ -14,18 +15,20 @@ use knotpath_tracking::{TrackingSettings, table_iv, track};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (plan, splines) = common::thesis_trajectory();
     let motors = table_iv::thesis_motors();
-    for settle in [0.0, 0.5] {
+    for (settle, look_ahead) in [(0.0, None), (0.5, None), (0.5, Some(0.0))] {
         let settings = TrackingSettings {
             settle_time: settle,
+            look_ahead,
             ..TrackingSettings::default()
         };
         let tracking = track(&splines, &motors, &settings)?;
         println!(
-            "{} knots; {} step times of {:.1} µs from {} s; settle time {settle} s",
+            "{} knots; {} step times of {:.1} µs from {} s; settle time {settle} s; look-ahead {}",
             plan.knots.len(),
             tracking.step_times,
             tracking.step_period * 1e6,
-            tracking.start_time
+            tracking.start_time,
+            if look_ahead == Some(0.0) { "off" } else { "on" }
         );
         for (j, ((joint, motor), spline)) in tracking
             .joints

@@ -51,4 +51,6 @@ pub use error::TrackingError;
 pub use motor::{MotorParameters, StepperMotor};
 pub use report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking};
 pub use step::{Limit, choose_step};
-pub use tracker::{MAX_STEP_TIMES, MotorStart, TrackingSettings, check_settings, track};
+pub use tracker::{
+    MAX_STEP_TIMES, MotorStart, TrackingSettings, check_settings, joint_limits, track,
+};

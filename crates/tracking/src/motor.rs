@@ -2,6 +2,8 @@
 
 use std::f64::consts::TAU;
 
+use knotpath_profiles::Limits;
+
 use crate::error::{TrackingError, positive};
 
 /// A motor's data-sheet figures as plain data, unchecked: what [`StepperMotor::new`] takes,
@@ -320,5 +322,32 @@ impl StepperMotor {
     #[must_use]
     pub fn joint_max_acceleration(&self) -> f64 {
         self.max_acceleration / self.gear_ratio
+    }
+
+    /// The joint's velocity and acceleration limits at step times `period` s apart: the
+    /// top step rate at that period ([`max_step_rate_at`](Self::max_step_rate_at)) times the
+    /// [`resolution`](Self::resolution), rad/s, and
+    /// [`joint_max_acceleration`](Self::joint_max_acceleration), rad/s². These are the bounds
+    /// of the tracker's guarantee: a profile within them, starting at its own speed, is
+    /// followed within half a step at every step time, with no limit reported.
+    ///
+    /// Unchecked, as `max_step_rate_at`: a period shorter than one pulse interval gives a
+    /// velocity limit of 0 (and [`track`](crate::track) refuses such a period).
+    /// [`joint_limits`](crate::joint_limits) resolves and checks the period as `track` does,
+    /// for every joint at once; see it for the margin to leave.
+    ///
+    /// ```
+    /// use knotpath_tracking::table_iv;
+    /// let limits = table_iv::thesis_motors()[0].joint_limits_at(5e-5);
+    /// // 20 000 steps/s of 2π/(400 · 62.6111) rad; 999 deg/s² / 62.6111.
+    /// assert!((limits.velocity - 5.0176).abs() < 1e-4);
+    /// assert!((limits.acceleration - 0.27848).abs() < 1e-5);
+    /// ```
+    #[must_use]
+    pub fn joint_limits_at(&self, period: f64) -> Limits {
+        Limits {
+            velocity: self.max_step_rate_at(period) * self.resolution(),
+            acceleration: self.joint_max_acceleration(),
+        }
     }
 }

@@ -1,11 +1,11 @@
 //! [`track`]: every joint of a trajectory through its stepper motor, on common step times.
 
-use knotpath_profiles::Profile;
+use knotpath_profiles::{Limits, Profile};
 
 use crate::error::{TrackingError, non_negative, positive};
 use crate::motor::StepperMotor;
 use crate::report::{Direction, JointReport, JointTrack, LimitReport, Pulse, Tracking, step_time};
-use crate::step::{Limit, Ramp, choose_step};
+use crate::step::{Ahead, Horizon, Limit, Ramp, choose_step};
 
 /// The most step times [`track`] accepts, summed over the joints: 5·10⁷, six joints for 416 s
 /// at 20 kHz. It bounds the memory (at most 32 bytes per joint and step time: the recorded
@@ -57,6 +57,17 @@ pub struct TrackingSettings {
     /// How the motors are moving at the first step time (at rest by default). Each starts on
     /// the step nearest its profile's start.
     pub start: MotorStart,
+    /// The longest look-ahead of the step generator, s: how far past the next step time it
+    /// may read the profile to brake in time (when a limit binds, or when the reading proves
+    /// the profile beyond the acceleration limit ahead). `None` (the default) sets no cap: the
+    /// look-ahead always covers the motor's braking time from its current rate, |v|/a, so a
+    /// target that comes to rest is not overshot (docs/tracking.md, section 2). A profile
+    /// within the limits is followed exactly as without it.
+    /// `Some(h)` caps it at h (rounded down to whole step times); beyond the cap a motor
+    /// faster than a·h can overshoot by up to (|v| − a·h)²/(2a). `Some(0.0)` (or any h below
+    /// one step period) turns the look-ahead off: the catch-up law alone, which overshoots a
+    /// target that brakes harder than a/2 while the motor lags.
+    pub look_ahead: Option<f64>,
 }
 
 impl Default for TrackingSettings {
@@ -66,6 +77,7 @@ impl Default for TrackingSettings {
             settle_time: 0.0,
             record_positions: true,
             start: MotorStart::AtRest,
+            look_ahead: None,
         }
     }
 }
@@ -81,7 +93,9 @@ impl Default for TrackingSettings {
 /// is the profile's position whenever the motor's step generator can reach it within the
 /// pulse-rate and acceleration limits. Otherwise the generator changes its rate as far towards
 /// the profile as the limits allow, with a catch-up law that brakes in time for a target that
-/// holds its speed, and the report names the limit and where it bound (see [`crate::step`]).
+/// holds its speed and a look-ahead ([`TrackingSettings::look_ahead`]) that brakes in time for
+/// one that comes to rest, and the report names the limit and where it bound (see
+/// [`crate::step`]).
 ///
 /// **Within the limits**, |q̇| ≤ [`JointReport::step_rate_limit`](crate::JointReport) ·
 /// resolution and |q̈| ≤ [`StepperMotor::joint_max_acceleration`], and starting at the
@@ -96,7 +110,7 @@ impl Default for TrackingSettings {
 /// # Errors
 /// - [`TrackingError::NoJoints`], [`TrackingError::LengthMismatch`]: not one motor per profile;
 /// - [`TrackingError::NotPositive`], [`TrackingError::NonFinite`], [`TrackingError::Negative`]:
-///   a bad step period or settle time;
+///   a bad step period, settle time or look-ahead;
 /// - [`TrackingError::StepPeriodTooShort`]: a period shorter than a motor's pulse interval;
 /// - [`TrackingError::EmptySpan`], [`TrackingError::TooManySteps`]: nothing, or too much, to
 ///   track;
@@ -214,6 +228,101 @@ fn step_times_for<P: Profile>(
     grid_for(motors, settings, start, end)
 }
 
+/// Each joint's velocity and acceleration limits under `motors` (one per joint, in joint
+/// order) tracked with `settings`, for a time-scaling stage to time a trajectory by: per joint
+/// [`StepperMotor::joint_limits_at`] the step period [`track`] will use (the settings' period,
+/// or by default the slowest motor's shortest step). The velocity limit is the top step rate
+/// *at that period* times the resolution, rad/s (the pulses one step time can carry, which for
+/// a faster motor on a slower motor's period is less than its own top rate); the acceleration
+/// limit is the motor's acceleration at the joint, rad/s².
+///
+/// They are exactly the bounds of [`track`]'s guarantee: a trajectory within them, starting at
+/// its own speed (at rest, or [`MotorStart::Moving`]), is followed within half a step at every
+/// step time with no limit reported, and the look-ahead never acts.
+///
+/// # Margin
+/// The tracker tests each step time's rate against the top rate, and its change against
+/// a·Δt, with a rounding slack of 8ε of the positions (in steps) per step time: evaluation
+/// errors of about 4ε|q| per position. A trajectory exactly on these limits whose positions
+/// round no more than that passes: a time-optimal trapezoid does, on all six Table IV joints
+/// (tested). But the change of rate is a second difference of positions, a·Δt² = 2.8e-6 steps
+/// for Table IV, so an extra ulp of a position |q| steps from zero weighs
+/// 4ε·|q|/(a·Δt²) of the acceleration limit (1.3e-6 at 4 000 steps). A time law that rounds a
+/// little more than a trapezoid, sitting on the limit, can therefore show a spurious
+/// acceleration limit at the limit's edge. Of 960 rest-to-rest cubics and quintics exactly at
+/// the Table IV limits 13 quintics did, at the peak of their deceleration; 6 did at 1 − 1e-7
+/// of the limits, and none at 1 − 1e-6 (which is tested). Beyond the slack nothing is
+/// forgiven: a trapezoid 1e-6 above either limit is reported (tested), and so, here, is one
+/// 1e-9 above.
+///
+/// So scale these limits by (1 − δ) before timing: δ = 1e-6 for joints within about 10⁴ steps
+/// of zero (it costs a millionth of the move's time), more for positions farther out (in
+/// proportion), and at least the tolerance η to which the time scaling meets its limits (a
+/// numerical integration, a bisection).
+///
+/// # Errors
+/// [`TrackingError::NoJoints`] for no motors; [`TrackingError::NotPositive`] or
+/// [`TrackingError::NonFinite`] for a bad step period; [`TrackingError::StepPeriodTooShort`]
+/// for a period shorter than a motor's pulse interval.
+///
+/// ```
+/// use knotpath_profiles::{Profile, Trapezoidal};
+/// use knotpath_tracking::table_iv::thesis_motors;
+/// use knotpath_tracking::{TrackingSettings, joint_limits, track};
+/// let motors = thesis_motors();
+/// let settings = TrackingSettings::default();
+/// let limits = joint_limits(&motors, &settings)?;
+/// // Joint 3's fastest 0.2 rad move under its motor: accelerates, and brakes, at the limit.
+/// let q = Trapezoidal::time_optimal(0.0, 0.0, 0.2, limits[2])?;
+/// let tracking = track(&[q], &motors[2..3], &settings)?;
+/// let report = &tracking.joints[0].report;
+/// assert!(report.limit.is_none());
+/// assert!(report.max_error <= 0.5 * report.resolution * (1.0 + 1e-9));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn joint_limits(
+    motors: &[StepperMotor],
+    settings: &TrackingSettings,
+) -> Result<Vec<Limits>, TrackingError> {
+    if motors.is_empty() {
+        return Err(TrackingError::NoJoints);
+    }
+    let period = step_period(motors, settings)?;
+    pulses_per_step_time(motors, period)?;
+    Ok(motors.iter().map(|m| m.joint_limits_at(period)).collect())
+}
+
+/// The step period of `settings`, or by default the slowest motor's shortest step.
+fn step_period(motors: &[StepperMotor], settings: &TrackingSettings) -> Result<f64, TrackingError> {
+    match settings.step_period {
+        Some(p) => positive("step period (s)", p),
+        None => positive(
+            "default step period (s)",
+            motors
+                .iter()
+                .map(|m| 1.0 / m.max_step_rate())
+                .fold(0.0, f64::max),
+        ),
+    }
+}
+
+/// Each motor's pulses per step time of `period` s: at least one, or the error naming the
+/// first motor that has none.
+fn pulses_per_step_time(motors: &[StepperMotor], period: f64) -> Result<Vec<u32>, TrackingError> {
+    motors
+        .iter()
+        .enumerate()
+        .map(|(joint, motor)| match motor.pulses_per_step_time(period) {
+            0 => Err(TrackingError::StepPeriodTooShort {
+                period,
+                minimum: 1.0 / motor.max_pulse_rate(),
+                joint,
+            }),
+            room => Ok(room),
+        })
+        .collect()
+}
+
 /// The step times over [`start`, `end`] plus the settle time, and each motor's pulses per
 /// step time.
 fn grid_for(
@@ -222,29 +331,12 @@ fn grid_for(
     start: f64,
     end: f64,
 ) -> Result<(Grid, Vec<u32>), TrackingError> {
-    let period = match settings.step_period {
-        Some(p) => positive("step period (s)", p)?,
-        None => positive(
-            "default step period (s)",
-            motors
-                .iter()
-                .map(|m| 1.0 / m.max_step_rate())
-                .fold(0.0, f64::max),
-        )?,
-    };
+    let period = step_period(motors, settings)?;
     let settle = non_negative("settle time (s)", settings.settle_time)?;
-    let mut max_pulses = Vec::with_capacity(motors.len());
-    for (joint, motor) in motors.iter().enumerate() {
-        let room = motor.pulses_per_step_time(period);
-        if room == 0 {
-            return Err(TrackingError::StepPeriodTooShort {
-                period,
-                minimum: 1.0 / motor.max_pulse_rate(),
-                joint,
-            });
-        }
-        max_pulses.push(room);
+    if let Some(look_ahead) = settings.look_ahead {
+        non_negative("look-ahead (s)", look_ahead)?;
     }
+    let max_pulses = pulses_per_step_time(motors, period)?;
     let span = end + settle - start;
     if span.is_nan() || span <= 0.0 {
         return Err(TrackingError::EmptySpan { span });
@@ -312,6 +404,7 @@ fn track_joint<P: Profile>(
         grid,
         settings.record_positions,
     );
+    let mut ahead = LookAhead::new(profile, motor, grid, settings.look_ahead);
     let farthest = EXACT_STEPS * motor.resolution();
     let mut block_start = 0;
     while block_start < grid.count {
@@ -341,11 +434,140 @@ fn track_joint<P: Profile>(
             });
         }
         for i in 0..len {
-            tracker.step(block_start + i, times[i], positions[i], grid);
+            tracker.step(block_start + i, times[i], positions[i], grid, &mut ahead);
         }
         block_start += len;
     }
     Ok(tracker.finish(grid.count))
+}
+
+/// The most step times by which the look-ahead's reading may lie past the end of the motor's
+/// braking, so that one evaluation of the profile serves at least half as many step times.
+/// Less where the motor brakes hard (see [`LookAhead::new`]) or the cap is short (an eighth
+/// of it).
+const LOOK_AHEAD_SLACK: f64 = 128.0;
+
+/// One joint's look-ahead: reads the profile at one step time ahead and keeps that reading
+/// while it still lies past the end of the motor's braking, never past the last step time
+/// (what the profile does after the tracked span is none of the tracking's business). A
+/// reading that is not finite, or beyond 2⁵³ steps, turns the look-ahead off until the next
+/// reading: the profile's own sampling reports such values when the step times reach them.
+///
+/// A reading `slack` step times past the braking end stays past it for at least slack / 2
+/// step times: from one step time to the next the braking end moves on by at most two step
+/// times (one for the step time, at most one for the braking, as the speed changes by at most
+/// a·Δt). So the test at each step time is one integer comparison.
+struct LookAhead<'a, P> {
+    profile: &'a P,
+    start: f64,
+    period: f64,
+    per_radian: f64,
+    /// 1 / (a·Δt): step times of braking per step/s of speed.
+    per_change: f64,
+    /// Whether to look ahead at all.
+    on: bool,
+    /// The longest look-ahead, step times (infinite: no cap).
+    cap: f64,
+    slack: f64,
+    /// The last step time: the look-ahead reads no further.
+    last: usize,
+    /// The step time read last.
+    index: usize,
+    /// The last `next` for which that reading still serves.
+    valid_until: usize,
+    /// The profile there, steps (NaN if unusable, or without look-ahead).
+    position: f64,
+}
+
+impl<'a, P: Profile> LookAhead<'a, P> {
+    /// The look-ahead of `profile` driven by `motor` on `grid`, capped at `look_ahead` s.
+    ///
+    /// The slack s (how far past the braking end the reading may lie) is also at most
+    /// 1/(Δt·√a) − 5 step times. A motor that follows its profile reads it at most s + 5 step
+    /// times after the end of the profile's own braking (two for rounding, three for the
+    /// motor's speed, within 2.5·a·Δt of the profile's), where the profile's braking-and-return
+    /// curve lies within a·((s + 5)·Δt)²/2 ≤ ½ step of its stopping point: that, and the
+    /// ground of one step time, is the blind spot of the test of a profile that cannot stop in
+    /// time (`profile_can_reach` in [`crate::step`]).
+    fn new(profile: &'a P, motor: &StepperMotor, grid: &Grid, look_ahead: Option<f64>) -> Self {
+        let acceleration = motor.max_step_acceleration();
+        let braking = (1.0 / (grid.period * acceleration.sqrt())).floor() - 5.0;
+        let (cap, slack) = match look_ahead {
+            // Past every braking time: the rate never exceeds the top rate.
+            None => (f64::INFINITY, braking.clamp(1.0, LOOK_AHEAD_SLACK)),
+            Some(h) => {
+                // Whole step times; h was checked finite and >= 0.
+                let cap = (h / grid.period).floor();
+                let slack = braking.min((cap / 8.0).floor());
+                (cap, slack.clamp(1.0, LOOK_AHEAD_SLACK))
+            }
+        };
+        Self {
+            profile,
+            start: grid.start,
+            period: grid.period,
+            per_radian: 1.0 / motor.resolution(),
+            per_change: 1.0 / (acceleration * grid.period),
+            on: cap >= 1.0,
+            cap,
+            slack,
+            last: grid.count - 1,
+            index: 0,
+            valid_until: 0,
+            position: f64::NAN,
+        }
+    }
+
+    /// Reads the profile past the braking end from `speed` after step time `next`.
+    #[cold]
+    #[inline(never)]
+    fn read(&mut self, next: usize, speed: f64) {
+        if !self.on {
+            self.index = self.last;
+            self.valid_until = usize::MAX;
+            return;
+        }
+        // The step times of braking from `speed` (one more, for their rounding), within the
+        // cap; the float-to-integer casts saturate.
+        let braking = (speed * self.per_change + 1.0).min(self.cap);
+        let needed = next.saturating_add(braking.ceil() as usize);
+        if needed >= self.last {
+            self.index = self.last;
+            self.valid_until = usize::MAX;
+        } else {
+            self.index = needed.saturating_add(self.slack as usize).min(self.last);
+            self.valid_until = if self.index == self.last {
+                usize::MAX
+            } else {
+                next + (self.index - needed) / 2
+            };
+        }
+        let steps = self
+            .profile
+            .position(step_time(self.start, self.period, self.index))
+            * self.per_radian;
+        self.position = if steps.abs() <= EXACT_STEPS {
+            steps
+        } else {
+            f64::NAN
+        };
+    }
+}
+
+impl<P: Profile> Ahead for LookAhead<'_, P> {
+    #[inline]
+    fn horizon(&mut self, next: usize, speed: f64) -> Horizon {
+        if next > self.valid_until {
+            self.read(next, speed);
+        }
+        Horizon {
+            position: self.position,
+            // At most 2⁵³ step times (MAX_STEP_TIMES), so exact; the signed cast is one
+            // instruction where the unsigned one is several.
+            steps: self.index.wrapping_sub(next) as i64 as f64,
+            at_end: self.index == self.last,
+        }
+    }
 }
 
 /// The common step times.
@@ -495,14 +717,14 @@ impl JointTracker {
     /// Step time k at `time`, where the profile is at `position` rad (finite). Always inlined
     /// into the per-joint loop, which keeps the state in registers (measured: 10 % faster).
     #[inline(always)]
-    fn step(&mut self, k: usize, time: f64, position: f64, grid: &Grid) {
+    fn step(&mut self, k: usize, time: f64, position: f64, grid: &Grid, ahead: &mut impl Ahead) {
         let target = position * self.per_radian;
         if k == 0 {
             // At rest on the nearest step.
             self.ramp.position = target;
             self.shaft = target.round() as i64;
         } else {
-            if let Some(limit) = self.ramp.advance(self.previous, target) {
+            if let Some(limit) = self.ramp.advance(self.previous, target, k, ahead) {
                 self.tally.limit(times_before(grid, k), limit);
             }
             let next = choose_step(self.shaft, self.ramp.position, self.max_pulses);

@@ -1,6 +1,6 @@
 //! Property tests on random cubic and quintic moves of the PUMA joints: within the limits the
 //! shaft is on the nearest step at every step time; beyond them the limits hold and are
-//! reported.
+//! reported, and the shaft never passes the move's rest by more than a step.
 
 use knotpath_profiles::{Polynomial, Profile};
 use knotpath_tracking::{StepperMotor, TrackingSettings, table_iv, track};
@@ -102,5 +102,51 @@ proptest! {
         for pair in rates.windows(2) {
             prop_assert!((pair[1] - pair[0]).abs() <= allowed, "{:?} > {}", pair, allowed);
         }
+        // The look-ahead: a monotone move is never passed, at any step time, by more than
+        // one step beyond its rest (docs/tracking.md, section 2).
+        let rest = q.position(q.end_time());
+        let sense = if reverse { -1.0 } else { 1.0 };
+        for (k, &c) in track.commanded.iter().enumerate() {
+            prop_assert!(
+                sense * (c - rest) <= report.resolution * (1.0 + 1e-9),
+                "t = {}: {} steps beyond the rest",
+                tracking.time(k),
+                sense * (c - rest) / report.resolution
+            );
+        }
     }
+}
+
+/// The margin `joint_limits` asks for: rest-to-rest cubics and quintics (Horner-evaluated,
+/// rounding a little more than a trapezoid) on the six PUMA motors (960 moves) at (1 − 1e-6) of the limits
+/// are followed with no limit reported. Exactly at the limits some quintics show a spurious
+/// acceleration limit at the peak of their deceleration (printed, not asserted: it is
+/// rounding).
+#[test]
+fn a_margin_of_a_millionth_absorbs_the_rounding_at_the_limits() {
+    let mut spurious = [0, 0];
+    for (slot, fraction) in [(0, 1.0), (1, 1.0 - 1e-6)] {
+        for joint in 0..6 {
+            let motor = table_iv::thesis_motors()[joint];
+            for i in 0..40 {
+                let duration = 0.2 + 0.045 * f64::from(i);
+                let q0 = -1.0 + 0.3 * f64::from(i) / 7.0;
+                for quintic in [false, true] {
+                    for sign in [1.0, -1.0] {
+                        let q = scaled_move(&motor, quintic, 0.1, duration, q0, sign * fraction);
+                        let tracking =
+                            track(&[&q], &[motor], &TrackingSettings::default()).expect("tracks");
+                        if tracking.joints[0].report.limit.is_some() {
+                            spurious[slot] += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "of 960 moves, {} at the limits and {} at 1 - 1e-6 showed a limit",
+        spurious[0], spurious[1]
+    );
+    assert_eq!(spurious[1], 0);
 }

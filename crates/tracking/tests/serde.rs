@@ -73,10 +73,12 @@ fn settings_round_trip_and_take_their_defaults() {
         settle_time: 0.25,
         record_positions: false,
         start: MotorStart::Moving,
+        look_ahead: Some(0.25),
     };
     assert_eq!(round_trip(&odd), odd);
     let partial: TrackingSettings =
         serde_json::from_str(r#"{"settle_time": 0.5, "start": "at-rest"}"#).expect("valid");
+    assert_eq!(partial.look_ahead, None);
     assert_eq!(
         partial,
         TrackingSettings {

@@ -7,7 +7,7 @@ mod common;
 
 use knotpath_profiles::Profile;
 use knotpath_splines::QuarticSpline;
-use knotpath_tracking::{StepperMotor, Tracking, TrackingSettings, table_iv, track};
+use knotpath_tracking::{Direction, StepperMotor, Tracking, TrackingSettings, table_iv, track};
 use std::fmt::Write;
 
 fn thesis_splines() -> Vec<QuarticSpline> {
@@ -86,6 +86,98 @@ fn thesis_joints_behind_the_puma_gears() {
         assert!(track.pulses.iter().all(|p| p.count == 1));
     }
     insta::assert_snapshot!(table(&splines, &motors, &tracking));
+}
+
+/// How far joint `j`'s shaft passes its spline's final position after the spline stops, in
+/// steps (negative: it stays short), and whether every pulse after the stop goes one way, the
+/// way to that position (no reversal once the spline is still).
+fn beyond_the_rest(splines: &[QuarticSpline], tracking: &Tracking, j: usize) -> (f64, bool) {
+    let (spline, joint) = (&splines[j], &tracking.joints[j]);
+    let r = joint.report.resolution;
+    let end = spline.end_time();
+    let rest = spline.position(end);
+    let k_end = (0..tracking.step_times)
+        .find(|&k| tracking.time(k) >= end - 1e-9)
+        .expect("the step times reach the end");
+    // The side the shaft is on when the spline stops (on the nearest step: either side).
+    let gap = rest - joint.commanded[k_end];
+    let approach = if gap.abs() <= 0.5 * r * (1.0 + 1e-9) {
+        0.0
+    } else {
+        gap.signum()
+    };
+    let beyond = joint.commanded[k_end..]
+        .iter()
+        .map(|&c| {
+            if approach == 0.0 {
+                (c - rest).abs() / r
+            } else {
+                approach * (c - rest) / r
+            }
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    let mut after = joint.pulses.iter().filter(|p| p.time >= end - 1e-9);
+    let one_way = match after.next() {
+        None => true,
+        Some(first) => {
+            let way = if approach == 0.0 {
+                first.direction
+            } else if approach > 0.0 {
+                Direction::Forward
+            } else {
+                Direction::Reverse
+            };
+            first.direction == way && after.all(|p| p.direction == way)
+        }
+    };
+    (beyond, one_way)
+}
+
+/// Section 5's case with a 0.5 s settle time: without the look-ahead joint 1 (412 steps/s
+/// when its spline stops) overshoots to 1.8e-2 rad at 1.33 s and comes back (one reversal).
+/// With it no joint's shaft passes its spline's final position by more than a step, and none
+/// reverses, during the motion or after.
+#[test]
+fn thesis_joints_settle_without_overshoot() {
+    let splines = thesis_splines();
+    let motors = table_iv::thesis_motors();
+    let settling = |look_ahead| TrackingSettings {
+        settle_time: 0.5,
+        look_ahead,
+        ..TrackingSettings::default()
+    };
+    let off = track(&splines, &motors, &settling(Some(0.0))).expect("tracks");
+    let (before, one_way) = beyond_the_rest(&splines, &off, 0);
+    let r = motors[0].resolution();
+    assert!(
+        before * r > 1.7e-2,
+        "joint 1 without look-ahead: {}",
+        before * r
+    );
+    assert!(!one_way);
+    assert_eq!(off.joints[0].report.reversals, 1);
+    let tracking = track(&splines, &motors, &settling(None)).expect("tracks");
+    assert_eq!(tracking.step_times, 29_801);
+    let mut summary = String::new();
+    for j in 0..6 {
+        let (beyond, one_way) = beyond_the_rest(&splines, &tracking, j);
+        let (was, _) = beyond_the_rest(&splines, &off, j);
+        let report = &tracking.joints[j].report;
+        assert!(beyond <= 1.0, "joint {}: {beyond} steps beyond", j + 1);
+        assert!(
+            one_way,
+            "joint {}: a reversal after the spline stops",
+            j + 1
+        );
+        assert_eq!(report.reversals, 0, "joint {}: {report}", j + 1);
+        let _ = writeln!(
+            summary,
+            "joint {}: beyond the rest {beyond:.2} steps (without look-ahead {was:.2}); final error {:.3e} rad",
+            j + 1,
+            report.final_error
+        );
+    }
+    insta::assert_snapshot!(format!("{summary}{}", table(&splines, &motors, &tracking)));
 }
 
 /// Driving each joint directly (gear 1) the motor allows 17.4 rad/s², which joints 1 to 3

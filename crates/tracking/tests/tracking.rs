@@ -1,9 +1,9 @@
 //! The tracker against what a stepper can and cannot do: exact following within the limits,
 //! the limits and the lag beyond them, and every kind of bad input.
 
-use knotpath_profiles::{Limits, Polynomial, Profile, State, Trapezoidal};
+use knotpath_profiles::{Limits, Polynomial, Profile, State, Trajectory, Trapezoidal};
 use knotpath_tracking::{
-    Direction, Limit, StepperMotor, TrackingError, TrackingSettings, table_iv, track,
+    Direction, Limit, StepperMotor, TrackingError, TrackingSettings, joint_limits, table_iv, track,
 };
 
 /// The bound every test of "within half a step" uses: half a step, with 1e-9 of it for
@@ -92,6 +92,84 @@ fn a_trapezoid_at_the_limits_is_followed() {
     assert!(joint.report.limit.is_none(), "{}", joint.report);
     assert!(joint.report.max_error <= half_step(motor.resolution()));
     assert!(joint.report.peak_step_rate <= motor.max_step_rate());
+}
+
+/// The motors as limits: each Table IV joint's velocity limit is 20 000 steps/s of
+/// 2π/(400 · gear) rad and its acceleration limit 999 deg/s² / gear (computed here from the
+/// table). A time-optimal trapezoid exactly at them, with a cruise at the top speed and
+/// without, is followed within half a step with no limit reported on every joint, and so is
+/// a coordinated move timed by them; 1e-6 beyond either limit is reported.
+#[test]
+fn a_trajectory_timed_to_the_motor_limits_is_followed() {
+    let motors = table_iv::thesis_motors();
+    let settings = TrackingSettings {
+        record_positions: false,
+        ..TrackingSettings::default()
+    };
+    let limits = joint_limits(&motors, &settings).expect("limits");
+    for (limit, gear) in limits.iter().zip(table_iv::PUMA560_GEAR_RATIOS) {
+        let velocity = 20_000.0 * std::f64::consts::TAU / (400.0 * gear);
+        let acceleration = 999.0_f64.to_radians() / gear;
+        assert!((limit.velocity - velocity).abs() <= 1e-12 * velocity);
+        assert!((limit.acceleration - acceleration).abs() <= 1e-12 * acceleration);
+    }
+    // Per joint: (velocity factor, acceleration factor, move in units of v²/a), and whether a
+    // limit must be reported. 1.5 v²/a cruises at the top speed, 0.5 v²/a does not reach it.
+    for (fv, fa, moves, reported) in [
+        (1.0, 1.0, 1.5, false),
+        (1.0, 1.0, 0.5, false),
+        (1.0 + 1e-6, 1.0, 1.5, true),
+        (1.0, 1.0 + 1e-6, 0.5, true),
+    ] {
+        let profiles: Vec<Trapezoidal> = limits
+            .iter()
+            .map(|l| {
+                let scaled = Limits {
+                    velocity: l.velocity * fv,
+                    acceleration: l.acceleration * fa,
+                };
+                let distance = moves * l.velocity * l.velocity / l.acceleration;
+                Trapezoidal::time_optimal(0.0, 0.0, distance, scaled).expect("trapezoid")
+            })
+            .collect();
+        let tracking = track(&profiles, &motors, &settings).expect("tracks");
+        for (j, joint) in tracking.joints.iter().enumerate() {
+            let report = &joint.report;
+            assert_eq!(
+                report.limit.is_some(),
+                reported,
+                "joint {}: {report}",
+                j + 1
+            );
+            if !reported {
+                assert!(report.max_error <= half_step(report.resolution), "{report}");
+                assert!(report.final_error.abs() <= half_step(report.resolution));
+            }
+        }
+    }
+    let goals = [0.1, -0.2, 0.3, -0.4, 0.5, -0.6];
+    let timed = Trajectory::time_optimal(0.0, &[0.0; 6], &goals, &limits).expect("timed");
+    let tracking = track(timed.joints(), &motors, &settings).expect("tracks");
+    for report in tracking.reports() {
+        assert!(report.limit.is_none(), "{report}");
+        assert!(report.max_error <= half_step(report.resolution), "{report}");
+    }
+    // A faster motor on a slower one's period is limited to that period's pulses.
+    let slow = StepperMotor::new(400, 50.0 * std::f64::consts::TAU, 17.4, 15_000.0, 1.0)
+        .expect("a 15 kHz motor");
+    let mixed = joint_limits(&[table_iv::motor(), slow], &settings).expect("limits");
+    let step = std::f64::consts::TAU / 400.0;
+    assert!((mixed[0].velocity - 15_000.0 * step).abs() < 1e-9);
+    assert_eq!(mixed[0].velocity, mixed[1].velocity);
+    assert_eq!(joint_limits(&[], &settings), Err(TrackingError::NoJoints));
+    let too_short = TrackingSettings {
+        step_period: Some(1e-5),
+        ..settings
+    };
+    assert!(matches!(
+        joint_limits(&motors, &too_short),
+        Err(TrackingError::StepPeriodTooShort { joint: 0, .. })
+    ));
 }
 
 /// Beyond the acceleration limit: the report names the limit and the lag, the shaft's
@@ -210,6 +288,55 @@ fn a_lagging_motor_catches_up_without_overshoot() {
     assert_eq!(joint.report.reversals, 0);
     let until = joint.report.lagging_until.expect("it lagged");
     assert!(until < arrival + 1e-9);
+}
+
+/// A motor that lags a target which then brakes at 4a (harder than the a/2 the catch-up law
+/// assumes) to rest: with the look-ahead (the default) it brakes in time and never passes the
+/// rest by more than the step nearest it; with the look-ahead off (the catch-up law alone,
+/// the tracker before it had one) it overshoots by tens of steps and comes back; with a cap
+/// shorter than its braking time it overshoots by no more than the speed beyond a·cap can
+/// carry, (v − a·H)²/(2a).
+#[test]
+fn a_lagging_motor_brakes_in_time_for_a_target_that_stops_hard() {
+    let motor = joint1();
+    let (r, a) = (motor.resolution(), motor.max_step_acceleration());
+    let distance = 0.1; // rad, 398.6 steps
+    // 0.1 rad/s (398.6 steps/s) reached and shed at 4 × the motor's acceleration.
+    let limits = Limits {
+        velocity: 0.1,
+        acceleration: 4.0 * motor.joint_max_acceleration(),
+    };
+    let q = Trapezoidal::time_optimal(0.0, 0.0, distance, limits).expect("trapezoid");
+    let run = |look_ahead| {
+        let settings = TrackingSettings {
+            settle_time: 2.0,
+            look_ahead,
+            ..TrackingSettings::default()
+        };
+        let tracking = track(&[&q], &[motor], &settings).expect("tracks");
+        let joint = tracking.joints.into_iter().next().expect("one joint");
+        let most = joint
+            .commanded
+            .iter()
+            .fold(f64::NEG_INFINITY, |m, &c| m.max(c));
+        ((most - distance) / r, joint.report)
+    };
+    let (overshoot, report) = run(None);
+    assert!(report.limit.is_some(), "{report}");
+    assert!(
+        overshoot <= 1.0,
+        "{overshoot} steps beyond the rest: {report}"
+    );
+    assert_eq!(report.reversals, 0, "{report}");
+    assert!(report.final_error.abs() <= half_step(r), "{report}");
+    let (before, off) = run(Some(0.0));
+    assert!(before > 40.0, "{before} steps without the look-ahead");
+    assert_eq!(off.reversals, 1, "{off}");
+    assert!(off.final_error.abs() <= half_step(r), "{off}");
+    // Capped at 0.1 s, below the 0.36 s the motor needs to brake from its peak rate.
+    let (capped, report) = run(Some(0.1));
+    let bound = (report.peak_step_rate - a * 0.1).powi(2) / (2.0 * a);
+    assert!(capped > 1.0 && capped <= bound + 1.0, "{capped} vs {bound}");
 }
 
 /// A longer step period carries several pulses per step time; within the limits the shaft is
@@ -375,6 +502,33 @@ fn bad_settings_and_profiles_are_refused() {
             joint: 0
         }
     );
+    for (look_ahead, negative) in [(-0.1, true), (f64::NAN, false), (f64::INFINITY, false)] {
+        let settings = TrackingSettings {
+            look_ahead: Some(look_ahead),
+            ..TrackingSettings::default()
+        };
+        let e = track(&[q], &[m], &settings).expect_err("a bad look-ahead");
+        if negative {
+            assert_eq!(
+                e,
+                TrackingError::Negative {
+                    what: "look-ahead (s)",
+                    value: -0.1
+                }
+            );
+        } else {
+            assert!(
+                matches!(
+                    e,
+                    TrackingError::NonFinite {
+                        what: "look-ahead (s)",
+                        ..
+                    }
+                ),
+                "{e}"
+            );
+        }
+    }
     assert!(matches!(
         track(&[q], &[m], &with(None, -0.5)),
         Err(TrackingError::Negative {
