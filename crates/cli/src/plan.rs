@@ -231,15 +231,18 @@ fn time_scaled(
     tracking: Option<&Motors>,
     report: &mut String,
 ) -> Result<Trajectory, PlanError> {
-    let motor_limits = tracking.map(|(motors, settings)| motor_rate_limits(motors, settings));
+    let motor_limits = tracking
+        .map(|(motors, settings)| motor_rate_limits(motors, settings))
+        .transpose()
+        .map_err(|e| failure("the time scaling", e))?;
     let mut limits = Vec::with_capacity(profiles.len());
     let (arm_velocity, arm_acceleration) = (arm.velocity_limits(), arm.acceleration_limits());
     for joint in 0..profiles.len() {
         let motor = motor_limits.as_ref().and_then(|m| m.get(joint).copied());
         let keep = 1.0 - ARM_LIMIT_MARGIN;
         let own = |limits: &[f64]| limits.get(joint).map(|l| keep * l);
-        let velocity = [own(&arm_velocity), motor.map(|m| m.0)];
-        let acceleration = [own(&arm_acceleration), motor.map(|m| m.1)];
+        let velocity = [own(&arm_velocity), motor.map(|m| m.velocity)];
+        let acceleration = [own(&arm_acceleration), motor.map(|m| m.acceleration)];
         let least = |v: [Option<f64>; 2]| v.into_iter().flatten().reduce(f64::min);
         let (Some(velocity), Some(acceleration)) = (least(velocity), least(acceleration)) else {
             return Err(FieldError::new(

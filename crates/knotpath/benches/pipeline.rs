@@ -12,8 +12,8 @@ use knotpath::cartesian::thesis::{
 use knotpath::kinematics::Elbow;
 use knotpath::pipeline::{EndStates, OutputChecks, Pipeline, SplineChoice};
 use knotpath::slides;
-use knotpath::tracking::TrackingSettings;
 use knotpath::timing::TimingOptions;
+use knotpath::tracking::TrackingSettings;
 use knotpath::tracking::table_iv::thesis_motors;
 
 fn benches(c: &mut Criterion) {
@@ -39,9 +39,12 @@ fn benches(c: &mut Criterion) {
     let timed = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
         .settings(thesis_settings())
         .time_scaling(TimingOptions::default());
-    c.bench_function("thesis case, Reference, Enforce, time-scaled (arm limits)", |b| {
-        b.iter(|| black_box(&timed).plan());
-    });
+    c.bench_function(
+        "thesis case, Reference, Enforce, time-scaled (arm limits)",
+        |b| {
+            b.iter(|| black_box(&timed).plan());
+        },
+    );
     let tracked = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
         .settings(thesis_settings())
         .spline(SplineChoice::Procedure1)

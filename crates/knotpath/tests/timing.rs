@@ -29,7 +29,7 @@ fn the_thesis_case_time_scaled_to_its_motors_is_tracked_within_a_step() {
     eprintln!("{summary}");
     assert!(summary.sources.iter().all(|s| *s == LimitSource::Motors));
     // The limits hold on the trajectory itself, at a rate unrelated to the grid.
-    let limits = motor_rate_limits(&motors, &settings);
+    let limits = motor_rate_limits(&motors, &settings).unwrap();
     let trajectory = &timed.trajectory;
     let mut states = vec![State::default(); 6];
     let n = 100_003;
@@ -37,9 +37,9 @@ fn the_thesis_case_time_scaled_to_its_motors_is_tracked_within_a_step() {
     for k in 0..=n {
         let t = trajectory.start_time() + trajectory.duration() * k as f64 / n as f64;
         trajectory.state_into(t, &mut states).unwrap();
-        for (q, &(vl, al)) in states.iter().zip(&limits) {
-            v = v.max(q.velocity.abs() / vl);
-            a = a.max(q.acceleration.abs() / al);
+        for (q, l) in states.iter().zip(&limits) {
+            v = v.max(q.velocity.abs() / l.velocity);
+            a = a.max(q.acceleration.abs() / l.acceleration);
         }
     }
     assert!(v <= 1.0 + 1e-6 && a <= 1.0 + 1e-6, "{v} {a}");

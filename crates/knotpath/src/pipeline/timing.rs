@@ -127,7 +127,9 @@ pub(crate) fn rate_limits<A: Arm>(
     let mut limits = Vec::with_capacity(joints);
     let mut sources = Vec::with_capacity(joints);
     #[cfg(feature = "tracking")]
-    let motor_limits = motors.map(|(m, settings)| motor_rate_limits(m, settings));
+    let motor_limits = motors
+        .map(|(m, settings)| motor_rate_limits(m, settings))
+        .transpose()?;
     for joint in 0..joints {
         let keep = 1.0 - ARM_LIMIT_MARGIN;
         let v = arm.velocity_limits().get(joint).map(|v| keep * v);
@@ -135,7 +137,10 @@ pub(crate) fn rate_limits<A: Arm>(
         let source = LimitSource::Arm;
         #[cfg(feature = "tracking")]
         let (v, a, source) = match motor_limits.as_ref().and_then(|m| m.get(joint)) {
-            Some(&(mv, ma)) => (
+            Some(&Limits {
+                velocity: mv,
+                acceleration: ma,
+            }) => (
                 Some(v.map_or(mv, |v| v.min(mv))),
                 Some(a.map_or(ma, |a| a.min(ma))),
                 if v.is_none_or(|v| mv < v) || a.is_none_or(|a| ma < a) {
@@ -158,28 +163,25 @@ pub(crate) fn rate_limits<A: Arm>(
     Ok((limits, sources))
 }
 
-/// Each motor's joint speed and acceleration limits at the tracker's step period, less
-/// [`MOTOR_LIMIT_MARGIN`]: within them the tracker follows a profile that starts at its own
-/// speed on the nearest step at every step time.
+/// Each motor's joint speed and acceleration limits at the tracker's step period
+/// ([`knotpath_tracking::joint_limits`]), less [`MOTOR_LIMIT_MARGIN`]: within them the tracker
+/// follows a profile that starts at its own speed on the nearest step at every step time.
+///
+/// # Errors
+/// The tracker's own, for no motor or a step period the motors cannot keep.
 #[cfg(feature = "tracking")]
-#[must_use]
-pub fn motor_rate_limits(motors: &[StepperMotor], settings: &TrackingSettings) -> Vec<(f64, f64)> {
-    let period = settings.step_period.unwrap_or_else(|| {
-        motors
-            .iter()
-            .map(|m| 1.0 / m.max_step_rate())
-            .fold(0.0, f64::max)
-    });
+pub fn motor_rate_limits(
+    motors: &[StepperMotor],
+    settings: &TrackingSettings,
+) -> Result<Vec<Limits>, knotpath_tracking::TrackingError> {
     let keep = 1.0 - MOTOR_LIMIT_MARGIN;
-    motors
-        .iter()
-        .map(|m| {
-            (
-                keep * m.max_step_rate_at(period) * m.resolution(),
-                keep * m.joint_max_acceleration(),
-            )
+    Ok(knotpath_tracking::joint_limits(motors, settings)?
+        .into_iter()
+        .map(|l| Limits {
+            velocity: keep * l.velocity,
+            acceleration: keep * l.acceleration,
         })
-        .collect()
+        .collect())
 }
 
 /// The splines time-scaled within `limits`, their breakpoints on the grid (the quartics'
