@@ -558,6 +558,9 @@ pub struct TrackingSpec {
     pub step_period: Option<f64>,
     /// Time after the end for a lagging motor to catch up, s (default 0).
     pub settle_time: Option<f64>,
+    /// How far ahead a lagging motor reads the profile to brake in time, s (default: as far
+    /// as its braking takes; 0 turns the look-ahead off).
+    pub look_ahead: Option<f64>,
 }
 
 /// A motor preset.

@@ -632,6 +632,13 @@ fn values_are_refused_by_their_own_field() {
         ],
     );
     invalid(
+        &format!("{CYCLOID}\n[tracking]\npreset = \"thesis\"\nlook_ahead = -0.1\n"),
+        &[
+            "invalid field `tracking.look_ahead`",
+            "must be a time from 0",
+        ],
+    );
+    invalid(
         &format!("{CYCLOID}\n[tracking]\npreset = \"thesis\"\nsettle_time = 1e5\n"),
         &[
             "invalid field `tracking`",

@@ -71,6 +71,15 @@ pub(super) fn build_tracking(
         }
         settings.settle_time = settle;
     }
+    if let Some(look_ahead) = spec.look_ahead {
+        if !(look_ahead.is_finite() && (0.0..=MAX_TIME).contains(&look_ahead)) {
+            return Err(FieldError::new(
+                "tracking.look_ahead",
+                format!("must be a time from 0 to {MAX_TIME} s, got {look_ahead}"),
+            ));
+        }
+        settings.look_ahead = Some(look_ahead);
+    }
     check_settings(&motors, &settings, t0, tf).map_err(|e| {
         let field = match e {
             TrackingError::StepPeriodTooShort { .. } => "tracking.step_period",
