@@ -64,6 +64,14 @@ pub enum TimingError {
         /// The most allowed.
         max: usize,
     },
+    /// Too many check instants per stage.
+    #[error("at most {max} check instants per stage, got {samples}")]
+    CheckSamples {
+        /// The instants asked for.
+        samples: usize,
+        /// The most allowed.
+        max: usize,
+    },
     /// The path takes no time (or a non-finite one) on its own clock, so it has no parameter.
     #[error(
         "the path runs from {start} s to {end} s on its own clock: it needs a positive, finite span"

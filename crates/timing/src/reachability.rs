@@ -15,7 +15,7 @@ use crate::stage::{Stage, Tag};
 
 /// Per joint velocity and acceleration limits and the extra speed limits, with the scale
 /// κᵢ ≤ 1 that the refinement applies at each grid point.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub(crate) struct Limits<'a> {
     pub velocity: &'a [f64],
     pub acceleration: &'a [f64],
@@ -113,14 +113,13 @@ pub(crate) fn solve(
     let mut hi = vec![0.0; points];
     // What bounds each set from above, resolved to a limit.
     let mut hi_bound = vec![Bound::EndSpeed; points];
-    let (x_max_end, end_tag) = speed_bound(path, limits, stages);
+    let (x_max_end, _) = speed_bound(path, limits, stages);
     if x_end > x_max_end * (1.0 + 1e-12) {
         return Err(TimingError::InfeasibleEnd {
             rate: x_end.sqrt() * path.span,
             max: x_max_end.sqrt() * path.span,
         });
     }
-    let _ = end_tag;
     lo[stages] = x_end;
     hi[stages] = x_end;
     let mut stage = Stage::default();

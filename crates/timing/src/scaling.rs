@@ -207,8 +207,6 @@ pub fn time_optimal_with<P: Profile>(
     let (start_rate, end_rate) = (options.start_rate, options.end_rate);
     let x_start = (start_rate / grid.span).powi(2);
     let x_end = (end_rate / grid.span).powi(2);
-    let points = grid.s.len();
-    let mut scale = vec![1.0; points];
     let inverse = |v: &[f64]| v.iter().map(|l| 1.0 / l).collect::<Vec<f64>>();
     let (inverse_velocity, inverse_acceleration) = (inverse(&velocity), inverse(&acceleration));
     let checked = Checked {
@@ -219,82 +217,26 @@ pub fn time_optimal_with<P: Profile>(
     let mut states = vec![State::default(); path.len()];
     let mut peak = vec![0.0; path.len()];
     let mut steps = vec![0.0; path.len()];
-    let mut rounds = 0;
-    let samples = if options.check_samples == 0 {
-        None
-    } else {
-        Some(StageSamples::new(
-            path,
-            &grid,
-            &checked,
-            options.check_samples,
-        )?)
-    };
-    let (grid_law, law, worst) = loop {
-        let grid_law = reachability::solve(
-            &grid,
-            &reachability::Limits {
-                velocity: &velocity,
-                acceleration: &acceleration,
-                speed: &speed,
-                scale: &scale,
-            },
-            options.discretization,
-            x_start,
-            x_end,
-        )?;
-        let law = law_of(&grid, &grid_law)?;
-        let Some(samples) = &samples else {
-            break (grid_law, law, None);
-        };
-        let stages = check_stages(path, &grid, &law, &checked, samples, &mut states, &mut peak)?;
-        let worst = stages
-            .iter()
-            .map(Worst::overall)
-            .fold(None, |w: Option<Excess>, e| match w {
-                Some(w) if w.ratio >= e.ratio => Some(w),
-                _ => Some(e),
-            });
-        let limit = 1.0 + options.slack;
-        let over = stages.iter().any(|w| w.overall().ratio > limit);
-        if !over {
-            break (grid_law, law, worst);
-        }
-        if rounds == options.max_rounds {
-            let w = worst.unwrap_or(Excess {
-                ratio: f64::NAN,
-                bound: Bound::EndSpeed,
-                time: 0.0,
-                s: 0.0,
-            });
-            return Err(TimingError::LimitsNotMet {
-                bound: w.bound,
-                ratio: w.ratio,
-                time: w.time,
-                s: w.s,
-                rounds,
-            });
-        }
-        let last = points - 1;
-        for (i, w) in stages.iter().enumerate() {
-            let ratio = w.overall().ratio;
-            if ratio > limit {
-                for k in [i, i + 1] {
-                    // An end whose speed is given keeps its limits: tightened, it could
-                    // not have that speed.
-                    let given = (k == 0 && x_start > 0.0) || (k == last && x_end > 0.0);
-                    // Past the excess: a tightened grid point passes about a third of
-                    // its tightening on to the stage's inside, so the exact ratio takes
-                    // several rounds; ratio^1.5 takes one or two for about 10⁻³ of the
-                    // duration (docs/timing.md).
-                    if !given {
-                        scale[k] /= ratio.powf(1.5);
-                    }
-                }
-            }
-        }
-        rounds += 1;
-    };
+    let refined = refined(
+        path,
+        &grid,
+        &reachability::Limits {
+            velocity: &velocity,
+            acceleration: &acceleration,
+            speed: &speed,
+            scale: &[],
+        },
+        &checked,
+        options,
+        (x_start, x_end),
+        (&mut states, &mut peak),
+    )?;
+    let Refined {
+        grid_law,
+        law,
+        worst,
+        rounds,
+    } = refined;
     let optimal_duration = law.duration();
     grid_jerk(
         &grid,
@@ -338,6 +280,124 @@ pub fn time_optimal_with<P: Profile>(
         start: grid.start,
         span: grid.span,
         joints: path.len(),
+    })
+}
+
+/// A grid law that met the check, and how.
+struct Refined {
+    grid_law: GridLaw,
+    law: TimeLaw,
+    worst: Option<Excess>,
+    rounds: usize,
+}
+
+/// Solves the grid problem, checks the law at its stage samples and, while a stage exceeds a
+/// limit by a ratio r beyond 1 + slack, divides the limits at the ends of such stages by r^1.5
+/// (the largest r of the stages at a point) and solves again. `limits.scale` is ignored: the
+/// refinement keeps its own. `peak` receives the jerk at the checked instants.
+#[allow(clippy::too_many_arguments)]
+fn refined<P: Profile>(
+    path: &Trajectory<P>,
+    grid: &GridPath,
+    limits: &reachability::Limits<'_>,
+    checked: &Checked<'_>,
+    options: &TimingOptions,
+    (x_start, x_end): (f64, f64),
+    (states, peak): (&mut [State], &mut [f64]),
+) -> Result<Refined, TimingError> {
+    let points = grid.s.len();
+    let mut scale = vec![1.0; points];
+    let mut factor = vec![1.0_f64; points];
+    let samples = if options.check_samples == 0 {
+        None
+    } else {
+        Some(StageSamples::new(
+            path,
+            grid,
+            checked,
+            options.check_samples,
+        )?)
+    };
+    let limit = 1.0 + options.slack;
+    for rounds in 0..=options.max_rounds {
+        let grid_law = reachability::solve(
+            grid,
+            &reachability::Limits {
+                scale: &scale,
+                ..*limits
+            },
+            options.discretization,
+            x_start,
+            x_end,
+        )?;
+        let law = law_of(grid, &grid_law)?;
+        let Some(samples) = &samples else {
+            return Ok(Refined {
+                grid_law,
+                law,
+                worst: None,
+                rounds,
+            });
+        };
+        let stages = check_stages(path, grid, &law, checked, samples, states, peak)?;
+        let worst = stages
+            .iter()
+            .map(Worst::overall)
+            .fold(None, |w: Option<Excess>, e| match w {
+                Some(w) if w.ratio >= e.ratio => Some(w),
+                _ => Some(e),
+            });
+        if !stages.iter().any(|w| w.overall().ratio > limit) {
+            return Ok(Refined {
+                grid_law,
+                law,
+                worst,
+                rounds,
+            });
+        }
+        if rounds == options.max_rounds {
+            let w = worst.unwrap_or(Excess {
+                ratio: f64::NAN,
+                bound: Bound::EndSpeed,
+                time: 0.0,
+                s: 0.0,
+            });
+            return Err(TimingError::LimitsNotMet {
+                bound: w.bound,
+                ratio: w.ratio,
+                time: w.time,
+                s: w.s,
+                rounds,
+            });
+        }
+        factor.fill(1.0);
+        for (i, w) in stages.iter().enumerate() {
+            let ratio = w.overall().ratio;
+            if ratio > limit {
+                factor[i] = factor[i].max(ratio);
+                factor[i + 1] = factor[i + 1].max(ratio);
+            }
+        }
+        let last = points - 1;
+        for (k, (kappa, &r)) in scale.iter_mut().zip(&factor).enumerate() {
+            // An end whose speed is given keeps its limits: tightened, it could not have
+            // that speed. Past the excess: a tightened grid point passes about a third of
+            // its tightening on to the stage's inside, so the exact ratio takes several
+            // rounds; r^1.5 takes one or two for about 10⁻³ of the duration
+            // (docs/timing.md).
+            let given = (k == 0 && x_start > 0.0) || (k == last && x_end > 0.0);
+            if r > 1.0 && !given {
+                *kappa /= r.powf(1.5);
+            }
+        }
+    }
+    // The loop returns at its last round at the latest.
+    Err(TimingError::LimitsNotMet {
+        bound: Bound::EndSpeed,
+        ratio: f64::NAN,
+        time: 0.0,
+        s: 0.0,
+        rounds: options.max_rounds,
     })
 }
 
@@ -481,9 +541,8 @@ fn check_options(joints: usize, options: &TimingOptions) -> Result<(), TimingErr
     non_negative("the end rate", options.end_rate)?;
     non_negative("the slack", options.slack)?;
     if options.check_samples > MAX_CHECK_SAMPLES {
-        return Err(TimingError::GridPoints {
-            points: options.check_samples,
-            min: 0,
+        return Err(TimingError::CheckSamples {
+            samples: options.check_samples,
             max: MAX_CHECK_SAMPLES,
         });
     }

@@ -82,6 +82,14 @@ fn options_are_checked() {
         assert!(matches!(e, TimingError::GridPoints { points: p, .. } if p == points));
     }
     let o = TimingOptions {
+        check_samples: knotpath_timing::MAX_CHECK_SAMPLES + 1,
+        ..TimingOptions::default()
+    };
+    assert!(matches!(
+        time_optimal(&line(), &limits, &o).unwrap_err(),
+        TimingError::CheckSamples { .. }
+    ));
+    let o = TimingOptions {
         start_rate: -0.5,
         ..TimingOptions::default()
     };
