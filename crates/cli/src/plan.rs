@@ -8,8 +8,7 @@ use knotpath::avoidance::{Adjustment, plan_points};
 use knotpath::cartesian::{CartesianPath, Deviation};
 use knotpath::kinematics::{Arm, exceeds};
 use knotpath::pipeline::OutputChecks;
-use knotpath::pipeline::{ARM_LIMIT_MARGIN, MOTOR_LIMIT_MARGIN, motor_rate_limits};
-use knotpath::profiles::Limits;
+use knotpath::pipeline::{TimingSummary, motor_rate_limits, timing_limits};
 use knotpath::profiles::Trajectory;
 use knotpath::timing::{TimeScaling, TimingOptions, time_optimal_with};
 use knotpath::tracking::track;
@@ -219,9 +218,8 @@ pub fn plan(request: Request) -> Result<JobPlan, PlanError> {
     Ok(plan)
 }
 
-/// `profiles` time-scaled within the arm's velocity and acceleration limits (less
-/// [`ARM_LIMIT_MARGIN`]), the motors' (less [`MOTOR_LIMIT_MARGIN`]) where lower, with a line
-/// for the report. `breakpoints` are the times where the law's pieces join (the waypoints'),
+/// `profiles` time-scaled within the arm's velocity and acceleration limits, the motors'
+/// where lower ([`timing_limits`]), with the summary in the report. `breakpoints` are the times where the law's pieces join (the waypoints'),
 /// put on the grid.
 fn time_scaled(
     arm: &BuiltArm,
@@ -231,34 +229,22 @@ fn time_scaled(
     tracking: Option<&Motors>,
     report: &mut String,
 ) -> Result<Trajectory, PlanError> {
-    let motor_limits = tracking
+    let motors = tracking
         .map(|(motors, settings)| motor_rate_limits(motors, settings))
         .transpose()
         .map_err(|e| failure("the time scaling", e))?;
-    let mut limits = Vec::with_capacity(profiles.len());
-    let (arm_velocity, arm_acceleration) = (arm.velocity_limits(), arm.acceleration_limits());
-    for joint in 0..profiles.len() {
-        let motor = motor_limits.as_ref().and_then(|m| m.get(joint).copied());
-        let keep = 1.0 - ARM_LIMIT_MARGIN;
-        let own = |limits: &[f64]| limits.get(joint).map(|l| keep * l);
-        let velocity = [own(&arm_velocity), motor.map(|m| m.velocity)];
-        let acceleration = [own(&arm_acceleration), motor.map(|m| m.acceleration)];
-        let least = |v: [Option<f64>; 2]| v.into_iter().flatten().reduce(f64::min);
-        let (Some(velocity), Some(acceleration)) = (least(velocity), least(acceleration)) else {
-            return Err(FieldError::new(
-                "timing.mode",
-                format!(
-                    "joint {} has no velocity or acceleration limit to time-scale to (the arm gives none; add [tracking] motors)",
-                    joint + 1
-                ),
-            )
-            .into());
-        };
-        limits.push(Limits {
-            velocity,
-            acceleration,
-        });
-    }
+    let (limits, sources) = timing_limits(
+        &arm.velocity_limits(),
+        &arm.acceleration_limits(),
+        profiles.len(),
+        motors.as_deref(),
+    )
+    .map_err(|e| {
+        FieldError::new(
+            "timing.mode",
+            format!("{e} (the arm gives none; add [tracking] motors)"),
+        )
+    })?;
     let scaling =
         time_optimal_with(&profiles, &limits, breakpoints, &[], options).map_err(|e| {
             PlanError::Failure(PlanFailure {
@@ -267,25 +253,8 @@ fn time_scaled(
                 message: e.to_string(),
             })
         })?;
-    let r = scaling.report();
-    let _ = writeln!(
-        report,
-        "time scaling: {} s against the law's own {} s ({} grid points, {} refinement rounds, largest value over limit {:.9}{}){}",
-        r.duration,
-        profiles.duration(),
-        r.grid.len(),
-        r.rounds,
-        r.worst.map_or(f64::NAN, |w| w.ratio),
-        if motor_limits.is_some() {
-            format!(", the motors' limits less {MOTOR_LIMIT_MARGIN} where lower")
-        } else {
-            String::new()
-        },
-        r.jerk.smoothing.map_or_else(String::new, |s| format!(
-            "; smoothed over {:.4e} s, stretched {:.6}",
-            s.window, s.stretch
-        ))
-    );
+    let summary = TimingSummary::new(&scaling, limits, sources, profiles.duration());
+    let _ = write!(report, "{summary}");
     let timed = scaling
         .apply(profiles)
         .map_err(|e| failure("the time scaling", e))?;

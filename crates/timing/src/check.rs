@@ -39,6 +39,7 @@ impl Excess {
         s: 0.0,
     };
 
+    #[inline]
     fn keep(&mut self, ratio: f64, bound: Bound, time: f64, s: f64) {
         if ratio > self.ratio || ratio.is_nan() {
             *self = Self {
@@ -94,16 +95,12 @@ fn rates_from(
     {
         let velocity = (q.velocity * sd).abs() * iv;
         let acceleration = (q.acceleration * x + q.velocity * sdd).abs() * ia;
-        if velocity > worst.speed.ratio || velocity.is_nan() {
-            worst
-                .speed
-                .keep(velocity, Bound::Velocity { joint }, time, s);
-        }
-        if acceleration > worst.acceleration.ratio || acceleration.is_nan() {
-            worst
-                .acceleration
-                .keep(acceleration, Bound::Acceleration { joint }, time, s);
-        }
+        worst
+            .speed
+            .keep(velocity, Bound::Velocity { joint }, time, s);
+        worst
+            .acceleration
+            .keep(acceleration, Bound::Acceleration { joint }, time, s);
     }
     for (index, (limit, rate)) in limits.speeds.iter().zip(rates).enumerate() {
         worst

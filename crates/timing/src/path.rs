@@ -13,6 +13,16 @@ const REST_FRACTION: f64 = 1e-9;
 /// Newton steps towards a stage's least rate when looking for a rest.
 const REST_NEWTON_STEPS: usize = 12;
 
+/// τ₀ + s·L, exactly τ₀ + L at s ≥ 1: the path's own time at parameter `s`.
+#[inline]
+pub(crate) fn time_at(start: f64, span: f64, s: f64) -> f64 {
+    if s >= 1.0 {
+        start + span
+    } else {
+        start + s * span
+    }
+}
+
 /// The path q(s) = Q(τ₀ + s·L) of a trajectory Q over [τ₀, τ₀ + L] on its own clock, and per
 /// grid point sᵢ = i/N each joint's q′ = L·Q̇ and q″ = L²·Q̈, and each speed limit's
 /// |dp/ds| = L·rate(τ).
@@ -115,11 +125,7 @@ impl GridPath {
     /// The path's own time at parameter `s` (exactly its end at s = 1).
     #[inline]
     pub fn time_at(&self, s: f64) -> f64 {
-        if s >= 1.0 {
-            self.start + self.span
-        } else {
-            self.start + s * self.span
-        }
+        time_at(self.start, self.span, s)
     }
 
     /// Each joint's (q, q′, q″, q‴) at `s`, derivatives with respect to s, into `out`.

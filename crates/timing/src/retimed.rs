@@ -5,6 +5,7 @@ use std::sync::Arc;
 use knotpath_profiles::{Profile, State};
 
 use crate::law::TimeLaw;
+use crate::path::time_at;
 
 /// Joint profile Q on its own clock τ, driven through the path parameter by a time law:
 /// q(t) = Q(τ(t)), τ(t) = τ₀ + L·s(t − τ₀), over [τ₀, τ₀ + duration].
@@ -54,12 +55,7 @@ impl<P: Profile> Retimed<P> {
 
 /// τ(t) = τ₀ + L·s(t − τ₀), exactly τ₀ + L at the end.
 pub(crate) fn path_time(law: &TimeLaw, start: f64, span: f64, t: f64) -> f64 {
-    let s = law.state(t - start)[0];
-    if s >= 1.0 {
-        start + span
-    } else {
-        start + span * s
-    }
+    time_at(start, span, law.state(t - start)[0])
 }
 
 impl<P: Profile> Profile for Retimed<P> {
@@ -73,12 +69,7 @@ impl<P: Profile> Profile for Retimed<P> {
 
     fn state(&self, t: f64) -> State {
         let [s, sd, sdd, sddd] = self.law.state(t - self.start);
-        let tau = if s >= 1.0 {
-            self.start + self.span
-        } else {
-            self.start + self.span * s
-        };
-        let q = self.profile.state(tau);
+        let q = self.profile.state(time_at(self.start, self.span, s));
         let l = self.span;
         let (v, a, j) = (q.velocity * l, q.acceleration * l * l, q.jerk * l * l * l);
         State {

@@ -6,7 +6,7 @@ mod common;
 
 use common::Warped;
 use knotpath_profiles::{Limits, Polynomial, Trajectory};
-use knotpath_timing::{Bound, TimingError, TimingOptions, time_optimal};
+use knotpath_timing::{TimingError, TimingOptions, time_optimal};
 
 fn line() -> Trajectory<Polynomial> {
     Trajectory::new(vec![
@@ -226,7 +226,6 @@ fn a_start_faster_than_the_limits_allow_is_refused_with_the_largest_that_is_not(
         time_optimal(&path, &[OK], &o).unwrap_err(),
         TimingError::InfeasibleEnd { .. }
     ));
-    let _ = Bound::EndSpeed;
 }
 
 /// A profile of fixed span whose values may be NaN.

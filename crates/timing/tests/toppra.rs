@@ -61,7 +61,7 @@ fn the_durations_match_toppra() {
 /// The checked and refined law (the default), the spline's knots on the grid (its third
 /// derivative steps there): within the limits at every checked instant and, at a rate
 /// unrelated to the grid, within 10⁻⁵; slower than toppra's plain law by what the refinement
-/// takes.
+/// takes (at most 0.5 %).
 #[test]
 fn the_checked_law_holds_the_limits_between_grid_points() {
     let (path, limits, cases) = reference();
@@ -83,12 +83,12 @@ fn the_checked_law_holds_the_limits_between_grid_points() {
             case.duration
         );
         assert!(ours.report().worst.unwrap().ratio <= 1.0 + 1e-6);
+        assert!(ours.duration() < case.duration * 1.005);
         let moving = ours.apply(path.clone()).unwrap();
         let (v, a) = common::worst_ratios(&moving, &limits, 200_000);
         eprintln!("  at 200000 instants: velocity {v:.9}, acceleration {a:.9} of the limits");
-        // Between the checked instants the excess is of second order in their spacing: at
-        // 100 points (56 ms stages, 7 ms between checks) about 1e-4, at 1000 below 1e-6.
-        let bound = if case.points == 100 { 2e-4 } else { 1e-5 };
-        assert!(v <= 1.0 + bound && a <= 1.0 + bound, "{v} {a}");
+        // Between the checked instants the excess is of second order in their spacing, and
+        // the refinement tightens past the excess: none at 100 points, 3.1e-6 at 1000.
+        assert!(v <= 1.0 + 1e-5 && a <= 1.0 + 1e-5, "{v} {a}");
     }
 }

@@ -51,7 +51,9 @@ pub use report::{JointSummary, PipelineReport, PlannedPath};
 pub use spline::{JointSpline, SplineChoice};
 #[cfg(feature = "tracking")]
 pub use timing::motor_rate_limits;
-pub use timing::{ARM_LIMIT_MARGIN, LimitSource, MOTOR_LIMIT_MARGIN, TimedPath, TimingSummary};
+pub use timing::{
+    ARM_LIMIT_MARGIN, LimitSource, MOTOR_LIMIT_MARGIN, TimedPath, TimingSummary, timing_limits,
+};
 
 use knotpath_cartesian::{
     CartesianError, CartesianPath, Deviation, JointPeak, Knot, Settings, SingularityPass,
@@ -382,11 +384,19 @@ where
         let splines = Trajectory::new(splines).map_err(|_| PipelineError::NoJoints)?;
         let timed = match &self.timing {
             Some(options) => {
-                let (limits, sources) = timing::rate_limits(
-                    self.arm,
+                #[cfg(feature = "tracking")]
+                let motors = self
+                    .motors
+                    .as_ref()
+                    .map(|(m, settings)| motor_rate_limits(m, settings))
+                    .transpose()?;
+                #[cfg(not(feature = "tracking"))]
+                let motors: Option<Vec<knotpath_profiles::Limits>> = None;
+                let (limits, sources) = timing_limits(
+                    self.arm.velocity_limits(),
+                    self.arm.acceleration_limits(),
                     joints,
-                    #[cfg(feature = "tracking")]
-                    self.motors.as_ref(),
+                    motors.as_deref(),
                 )?;
                 let (start, end) = (splines.start_time(), splines.end_time());
                 let h = 1e-6 * (end - start);
@@ -405,7 +415,8 @@ where
                     .tool_speed
                     .map(|limit| knotpath_timing::SpeedLimit { limit, rate: &rate });
                 let timed = timing::scale(&splines, &limits, tool.as_slice(), options)?;
-                let summary = timing::summary(&timed, limits, sources, splines.duration());
+                let summary =
+                    TimingSummary::new(&timed.scaling, limits, sources, splines.duration());
                 Some((timed, summary))
             }
             None => None,

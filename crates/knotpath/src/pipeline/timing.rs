@@ -3,7 +3,6 @@
 
 use std::fmt;
 
-use knotpath_kinematics::Arm;
 use knotpath_profiles::{Limits, Trajectory};
 use knotpath_timing::{
     Excess, Retimed, Smoothing, SpeedLimit, TimeScaling, TimingOptions, time_optimal_with,
@@ -114,42 +113,46 @@ impl fmt::Display for TimingSummary {
     }
 }
 
-/// Each joint's velocity and acceleration limits: the arm's less [`ARM_LIMIT_MARGIN`], or the
-/// motors' less [`MOTOR_LIMIT_MARGIN`] where lower.
+/// Each joint's velocity and acceleration limits for a time scaling: the arm's
+/// (`velocity`, `acceleration`, one per joint or none) less [`ARM_LIMIT_MARGIN`], or the
+/// motors' (`motors`, from [`motor_rate_limits`]) where lower; and where each came from.
 ///
 /// # Errors
 /// [`PipelineError::NoRateLimit`] for a joint with neither.
-pub(crate) fn rate_limits<A: Arm>(
-    arm: &A,
+///
+/// ```
+/// use knotpath::pipeline::{ARM_LIMIT_MARGIN, LimitSource, timing_limits};
+/// use knotpath::profiles::Limits;
+/// let motor = [Limits { velocity: 5.0, acceleration: 0.2 }];
+/// let (limits, sources) = timing_limits(&[1.0], &[2.0], 1, Some(&motor))?;
+/// assert_eq!(limits[0].velocity, 1.0 - ARM_LIMIT_MARGIN);
+/// assert_eq!(limits[0].acceleration, 0.2);
+/// assert_eq!(sources, [LimitSource::Motors]);
+/// # Ok::<(), knotpath::pipeline::PipelineError>(())
+/// ```
+pub fn timing_limits(
+    velocity: &[f64],
+    acceleration: &[f64],
     joints: usize,
-    #[cfg(feature = "tracking")] motors: Option<&(Vec<StepperMotor>, TrackingSettings)>,
+    motors: Option<&[Limits]>,
 ) -> Result<(Vec<Limits>, Vec<LimitSource>), PipelineError> {
+    let keep = 1.0 - ARM_LIMIT_MARGIN;
     let mut limits = Vec::with_capacity(joints);
     let mut sources = Vec::with_capacity(joints);
-    #[cfg(feature = "tracking")]
-    let motor_limits = motors
-        .map(|(m, settings)| motor_rate_limits(m, settings))
-        .transpose()?;
     for joint in 0..joints {
-        let keep = 1.0 - ARM_LIMIT_MARGIN;
-        let v = arm.velocity_limits().get(joint).map(|v| keep * v);
-        let a = arm.acceleration_limits().get(joint).map(|a| keep * a);
-        let source = LimitSource::Arm;
-        #[cfg(feature = "tracking")]
-        let (v, a, source) = match motor_limits.as_ref().and_then(|m| m.get(joint)) {
-            Some(&Limits {
-                velocity: mv,
-                acceleration: ma,
-            }) => (
-                Some(v.map_or(mv, |v| v.min(mv))),
-                Some(a.map_or(ma, |a| a.min(ma))),
-                if v.is_none_or(|v| mv < v) || a.is_none_or(|a| ma < a) {
+        let v = velocity.get(joint).map(|v| keep * v);
+        let a = acceleration.get(joint).map(|a| keep * a);
+        let (v, a, source) = match motors.and_then(|m| m.get(joint)) {
+            Some(m) => (
+                Some(v.map_or(m.velocity, |v| v.min(m.velocity))),
+                Some(a.map_or(m.acceleration, |a| a.min(m.acceleration))),
+                if v.is_none_or(|v| m.velocity < v) || a.is_none_or(|a| m.acceleration < a) {
                     LimitSource::Motors
                 } else {
-                    source
+                    LimitSource::Arm
                 },
             ),
-            None => (v, a, source),
+            None => (v, a, LimitSource::Arm),
         };
         let (Some(velocity), Some(acceleration)) = (v, a) else {
             return Err(PipelineError::NoRateLimit { joint });
@@ -206,25 +209,29 @@ pub(crate) fn scale(
     })
 }
 
-/// The summary of a time scaling.
-pub(crate) fn summary(
-    timed: &TimedPath,
-    limits: Vec<Limits>,
-    sources: Vec<LimitSource>,
-    path_duration: f64,
-) -> TimingSummary {
-    let report = timed.scaling.report();
-    TimingSummary {
-        limits,
-        sources,
-        path_duration,
-        duration: report.duration,
-        optimal_duration: report.optimal_duration,
-        grid_points: report.grid.len(),
-        rounds: report.rounds,
-        worst: report.worst,
-        peak_jerk: report.jerk.peak.clone(),
-        acceleration_steps: report.jerk.acceleration_steps.clone(),
-        smoothing: report.jerk.smoothing,
+impl TimingSummary {
+    /// The summary of `scaling`, found within `limits` (from `sources`) for a path of
+    /// `path_duration` s on its own clock.
+    #[must_use]
+    pub fn new(
+        scaling: &TimeScaling,
+        limits: Vec<Limits>,
+        sources: Vec<LimitSource>,
+        path_duration: f64,
+    ) -> Self {
+        let report = scaling.report();
+        Self {
+            limits,
+            sources,
+            path_duration,
+            duration: report.duration,
+            optimal_duration: report.optimal_duration,
+            grid_points: report.grid.len(),
+            rounds: report.rounds,
+            worst: report.worst,
+            peak_jerk: report.jerk.peak.clone(),
+            acceleration_steps: report.jerk.acceleration_steps.clone(),
+            smoothing: report.jerk.smoothing,
+        }
     }
 }
