@@ -11,7 +11,7 @@ use knotpath_kinematics::{Arm, Singularity, SingularityMargins};
 use crate::error::{CartesianError, increasing};
 use crate::knots::{DeviationReport, solve_near};
 use crate::path::CartesianPath;
-use crate::target::{Deviation, ErrorVectors, TaskTarget};
+use crate::target::{Deviation, ErrorVectors, TaskTarget, compared_pose};
 use crate::uniform::{check_samples, within_path};
 
 /// The step of the difference stencils of [`path_joint_motion`] where the sampled instants
@@ -136,31 +136,32 @@ where
     let mut q = A::Joints::default();
     let mut error_at = |t: f64| {
         joints_at(t, &mut q);
-        arm.forward(&q).error(&path.pose(t))
+        arm.forward(&q)
+            .error(&compared_pose::<A::Target, P>(path, t))
     };
     let mut report = DeviationReport::default();
     let mut bound = Deviation::default();
     let mut intervals = Vec::with_capacity(times.len() - 1);
-    let mut errors: Vec<ErrorVectors> = Vec::with_capacity(samples + 2);
+    let mut interval = IntervalSamples::with_capacity(samples + 2);
     let mut instants = instants(times, samples);
-    let mut at = |t: f64, errors: &mut Vec<ErrorVectors>, report: &mut DeviationReport| {
-        let e = error_at(t);
-        report.record(t, e.deviation());
-        errors.push(e);
+    let mut at = |t: f64, interval: &mut IntervalSamples, report: &mut DeviationReport| {
+        let error = error_at(t);
+        let deviation = error.deviation();
+        report.record(t, deviation);
+        interval.errors.push(error);
+        interval.deviations.push(deviation);
     };
     if let Some(t) = instants.next() {
-        at(t, &mut errors, &mut report);
+        at(t, &mut interval, &mut report);
     }
     for w in times.windows(2) {
-        let first = errors[errors.len() - 1];
-        errors.clear();
-        errors.push(first);
+        interval.keep_last();
         for t in instants.by_ref().take(samples + 1) {
-            at(t, &mut errors, &mut report);
+            at(t, &mut interval, &mut report);
         }
-        let interval = summarize(w[0], w[1], &errors);
-        bound = bound.max(interval.bound);
-        intervals.push(interval);
+        let summary = interval.summarize(w[0], w[1]);
+        bound = bound.max(summary.bound);
+        intervals.push(summary);
     }
     Ok(TrajectoryCheck {
         report,
@@ -169,60 +170,88 @@ where
     })
 }
 
-/// One interval's figures from its error vectors at equally spaced instants, ends included.
-fn summarize(start: f64, end: f64, errors: &[ErrorVectors]) -> IntervalDeviation {
-    let m = errors.len();
-    let time = |k: usize| {
-        if k + 1 == m {
-            end
+/// One interval's error vectors at equally spaced instants, ends included, with their norms
+/// and (scratch) the norms of their second differences; reused from interval to interval.
+struct IntervalSamples {
+    errors: Vec<ErrorVectors>,
+    deviations: Vec<Deviation>,
+    seconds: Vec<Deviation>,
+}
+
+impl IntervalSamples {
+    fn with_capacity(n: usize) -> Self {
+        Self {
+            errors: Vec::with_capacity(n),
+            deviations: Vec::with_capacity(n),
+            seconds: Vec::with_capacity(n),
+        }
+    }
+
+    /// Keeps only the last sample: the next interval's first.
+    fn keep_last(&mut self) {
+        if let (Some(&e), Some(&d)) = (self.errors.last(), self.deviations.last()) {
+            self.errors.clear();
+            self.deviations.clear();
+            self.errors.push(e);
+            self.deviations.push(d);
+        }
+    }
+
+    /// The interval's figures ([`IntervalDeviation`]).
+    fn summarize(&mut self, start: f64, end: f64) -> IntervalDeviation {
+        let (errors, deviations) = (&self.errors, &self.deviations);
+        let m = errors.len();
+        let time = |k: usize| {
+            if k + 1 == m {
+                end
+            } else {
+                start + (end - start) * k as f64 / (m - 1) as f64
+            }
+        };
+        let mut sampled = Deviation::default();
+        let (mut position_time, mut orientation_time) = (start, start);
+        for (k, d) in deviations.iter().enumerate() {
+            if d.position > sampled.position || (d.position.is_nan() && !sampled.position.is_nan())
+            {
+                sampled.position = d.position;
+                position_time = time(k);
+            }
+            if d.orientation > sampled.orientation
+                || (d.orientation.is_nan() && !sampled.orientation.is_nan())
+            {
+                sampled.orientation = d.orientation;
+                orientation_time = time(k);
+            }
+        }
+        let mut bound = Deviation::default();
+        if m >= 3 {
+            // The second differences at the interior samples (seconds[k − 1] at sample k),
+            // carried to the ends.
+            self.seconds.clear();
+            self.seconds.extend(errors.windows(3).map(|w| Deviation {
+                position: (w[0].position - 2.0 * w[1].position + w[2].position).norm(),
+                orientation: (w[0].rotation - 2.0 * w[1].rotation + w[2].rotation).norm(),
+            }));
+            let second = |k: usize| self.seconds[k.clamp(1, m - 2) - 1];
+            for k in 0..m - 1 {
+                let ends = deviations[k].max(deviations[k + 1]);
+                let curvature = second(k).max(second(k + 1));
+                bound = bound.max(Deviation {
+                    position: ends.position + curvature.position / 8.0,
+                    orientation: ends.orientation + curvature.orientation / 8.0,
+                });
+            }
         } else {
-            start + (end - start) * k as f64 / (m - 1) as f64
+            bound = sampled;
         }
-    };
-    let mut sampled = Deviation::default();
-    let (mut position_time, mut orientation_time) = (start, start);
-    for (k, e) in errors.iter().enumerate() {
-        let d = e.deviation();
-        if d.position > sampled.position || (d.position.is_nan() && !sampled.position.is_nan()) {
-            sampled.position = d.position;
-            position_time = time(k);
+        IntervalDeviation {
+            start,
+            end,
+            sampled,
+            position_time,
+            orientation_time,
+            bound,
         }
-        if d.orientation > sampled.orientation
-            || (d.orientation.is_nan() && !sampled.orientation.is_nan())
-        {
-            sampled.orientation = d.orientation;
-            orientation_time = time(k);
-        }
-    }
-    // The second differences at the interior samples, carried to the ends.
-    let second = |k: usize| {
-        let k = k.clamp(1, m - 2);
-        let (a, b, c) = (errors[k - 1], errors[k], errors[k + 1]);
-        Deviation {
-            position: (a.position - 2.0 * b.position + c.position).norm(),
-            orientation: (a.rotation - 2.0 * b.rotation + c.rotation).norm(),
-        }
-    };
-    let mut bound = Deviation::default();
-    if m >= 3 {
-        for k in 0..m - 1 {
-            let ends = errors[k].deviation().max(errors[k + 1].deviation());
-            let curvature = second(k).max(second(k + 1));
-            bound = bound.max(Deviation {
-                position: ends.position + curvature.position / 8.0,
-                orientation: ends.orientation + curvature.orientation / 8.0,
-            });
-        }
-    } else {
-        bound = sampled;
-    }
-    IntervalDeviation {
-        start,
-        end,
-        sampled,
-        position_time,
-        orientation_time,
-        bound,
     }
 }
 
@@ -400,7 +429,7 @@ where
 {
     check_times(path, times, samples)?;
     let solve = |t: f64, near: Option<&A::Joints>| -> Result<A::Joints, CartesianError> {
-        let target = A::Target::from_pose(&path.pose(t), t)?;
+        let target = A::Target::from_pose(&compared_pose::<A::Target, P>(path, t), t)?;
         solve_near(arm, configuration, &target, t, near)
     };
     let ts: Vec<f64> = instants(times, samples).collect();
@@ -676,8 +705,13 @@ mod tests {
             position: nalgebra::Vector3::new(1.0 - (2.0 * t - 1.0).powi(2), 0.0, 0.0),
             rotation: nalgebra::Vector3::zeros(),
         };
-        let errors: Vec<ErrorVectors> = (0..4).map(|k| e(k as f64 / 3.0)).collect();
-        let s = summarize(0.0, 1.0, &errors);
+        let mut interval = IntervalSamples::with_capacity(4);
+        for k in 0..4 {
+            let error = e(f64::from(k) / 3.0);
+            interval.deviations.push(error.deviation());
+            interval.errors.push(error);
+        }
+        let s = interval.summarize(0.0, 1.0);
         assert!((s.sampled.position - 8.0 / 9.0).abs() < 1e-15);
         assert!(s.bound.position >= 1.0 - 1e-15, "{s:?}");
         assert!(s.bound.position <= 1.0 + 1.0 / 9.0, "{s:?}");

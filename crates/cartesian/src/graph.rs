@@ -130,6 +130,12 @@ impl<L: Profile, F: Fn(f64) -> [f64; 3], G: Fn(f64) -> [f64; 3]> CartesianPath
         self.orientation
     }
 
+    /// (X, f(X), g(X)) at X = X(t), without the rates.
+    fn position(&self, t: f64) -> Point3<f64> {
+        let x = self.law.position(t);
+        Point3::new(x, (self.f)(x)[0], (self.g)(x)[0])
+    }
+
     /// At rest: the orientation is constant.
     fn angular_state(&self, _t: f64) -> Option<AngularState> {
         Some(AngularState::REST)

@@ -10,7 +10,7 @@ use nalgebra::Isometry3;
 use crate::error::{CartesianError, KnotExcess};
 use crate::options::KnotSearch;
 use crate::path::CartesianPath;
-use crate::target::{Deviation, TaskTarget};
+use crate::target::{Deviation, TaskTarget, compared_pose};
 
 /// A knot point: a time, the path's pose there and the joint vector reaching it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -134,7 +134,10 @@ where
             *q = a + lambda * (b - a);
         }
         let reached = self.arm.forward(&q);
-        (t, reached.deviation(&self.path.pose(t)))
+        (
+            t,
+            reached.deviation(&compared_pose::<A::Target, P>(self.path, t)),
+        )
     }
 
     /// The fraction of a failed interval to keep: the midpoint deviation grows as the square
@@ -408,8 +411,10 @@ pub(crate) fn solve_near<A: Arm>(
 /// when the moved angle is inside the joint's limits.
 pub(crate) fn unwrap_near(near: &[f64], joints: &mut [f64], limits: &[JointLimits]) {
     for (i, (q, &n)) in joints.iter_mut().zip(near).enumerate() {
-        let turns = ((*q - n) / TAU).round();
-        if turns != 0.0 {
+        let turns = (*q - n) / TAU;
+        // Within half a turn (nearly always) nothing moves: no rounding call.
+        if turns.abs() >= 0.5 {
+            let turns = turns.round();
             let moved = *q - turns * TAU;
             if limits.get(i).is_none_or(|l| l.contains(moved)) {
                 *q = moved;

@@ -1,9 +1,12 @@
 //! How a path pose becomes an arm's inverse-kinematics target, and how far a reached target
 //! is from a pose.
 
-use nalgebra::{Isometry3, Point2, Point3, Vector3};
+use nalgebra::{Isometry3, Point2, Point3, UnitQuaternion, Vector3};
+
+use knotpath_kinematics::{rotation_angle, rotation_vector};
 
 use crate::error::CartesianError;
+use crate::path::CartesianPath;
 
 /// Heights |z| up to this (metres) count as the plane z = 0 of a planar arm: rounding residue
 /// of a path computed in 3D.
@@ -69,6 +72,21 @@ pub(crate) fn nan_max(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The path's pose at `t` as a target of type `T` compares with it: the whole pose for an
+/// oriented target, the position alone (and the identity rotation, which such a target
+/// ignores) for a point, so that no orientation is computed that nothing reads.
+#[inline]
+pub(crate) fn compared_pose<T: TaskTarget, P: CartesianPath + ?Sized>(
+    path: &P,
+    t: f64,
+) -> Isometry3<f64> {
+    if T::ORIENTED {
+        path.pose(t)
+    } else {
+        Isometry3::from_parts(path.position(t).into(), UnitQuaternion::identity())
+    }
+}
+
 /// An arm's inverse-kinematics target as the Cartesian crate sees it: built from a path pose,
 /// compared with one. Implemented for the targets of the kinematics crate's arms: a full pose
 /// (`Isometry3`, the PUMA 560), a point in space (`Point3`, the SIR-1) and a point in the
@@ -78,7 +96,9 @@ pub(crate) fn nan_max(a: f64, b: f64) -> f64 {
 /// thesis sums absolute differences of coordinates and of orientation angles instead; that
 /// sum depends on the frame and wraps at ±π).
 pub trait TaskTarget: Sized {
-    /// Whether the target fixes the orientation.
+    /// Whether the target fixes the orientation. A target that does not must not read the
+    /// rotation of the poses it is built from or compared with: the dense checks pass the
+    /// path's position with the identity rotation.
     const ORIENTED: bool;
 
     /// The rows of the geometric Jacobian (`Arm::jacobian`: the tool point's linear velocity
@@ -115,14 +135,14 @@ impl TaskTarget for Isometry3<f64> {
     fn deviation(&self, pose: &Isometry3<f64>) -> Deviation {
         Deviation {
             position: (self.translation.vector - pose.translation.vector).norm(),
-            orientation: self.rotation.angle_to(&pose.rotation),
+            orientation: rotation_angle(&(pose.rotation * self.rotation.inverse())),
         }
     }
 
     fn error(&self, pose: &Isometry3<f64>) -> ErrorVectors {
         ErrorVectors {
             position: self.translation.vector - pose.translation.vector,
-            rotation: (self.rotation * pose.rotation.inverse()).scaled_axis(),
+            rotation: rotation_vector(&(self.rotation * pose.rotation.inverse())),
         }
     }
 }

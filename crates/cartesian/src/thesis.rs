@@ -16,8 +16,9 @@
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
+use knotpath_kinematics::trig::{sin_cos, sin_cos_array};
 use knotpath_kinematics::{Elbow, Puma560, Puma560Configuration, Shoulder, Wrist};
-use nalgebra::{Point3, UnitQuaternion, Vector3};
+use nalgebra::{Point3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::error::{CartesianError, interval, positive};
 use crate::options::{Segmentation, SegmentationTolerances, Settings, Tolerances};
@@ -173,9 +174,8 @@ impl ThesisCycloid {
 #[inline]
 fn unit_cycloid(t: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let theta = TAU * t;
-    let (s, c) = theta.sin_cos();
     // 1 − cos θ = 2 sin²(θ/2), without the cancellation near the cusps.
-    let half = (0.5 * theta).sin();
+    let ([s, half], [c, _]) = sin_cos_array([theta, 0.5 * theta]);
     (
         Vector3::new(theta - s, 2.0 * half * half, 0.0),
         Vector3::new(TAU * 2.0 * half * half, TAU * s, 0.0),
@@ -203,7 +203,9 @@ impl CartesianPath for ThesisCycloid {
     }
 
     fn orientation(&self, t: f64) -> UnitQuaternion<f64> {
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), self.phi(t)) * self.fixed
+        // Rz(φ) = (cos φ/2, 0, 0, sin φ/2), as nalgebra's from_axis_angle builds it.
+        let (s, c) = sin_cos(0.5 * self.phi(t));
+        UnitQuaternion::new_unchecked(Quaternion::new(c, 0.0, 0.0, s)) * self.fixed
     }
 
     /// ω = dr_φ/dt about Z ([`THESIS_PHI_RATE`] on the thesis's path), α = 0: the
@@ -219,8 +221,8 @@ impl CartesianPath for ThesisCycloid {
     /// P(t) alone, without the derivatives.
     fn position(&self, t: f64) -> Point3<f64> {
         let theta = TAU * clamp_time(t, self.start_time, self.end_time);
-        let half = (0.5 * theta).sin();
-        let c = Vector3::new(theta - theta.sin(), 2.0 * half * half, 0.0);
+        let ([s, half], _) = sin_cos_array([theta, 0.5 * theta]);
+        let c = Vector3::new(theta - s, 2.0 * half * half, 0.0);
         Point3::from(self.origin + self.scale * c)
     }
 }

@@ -1,9 +1,10 @@
 //! Criterion benches of the kinematics hot paths: PUMA 560 forward kinematics, the inverse in
 //! one configuration, and all eight solutions, for both models; the SIR-1 and 2R inverses; the
-//! OPW arms side by side with rs-opw-kinematics; and the C library's sin_cos and atan2 for
+//! OPW arms and the PUMA 560 side by side with rs-opw-kinematics; and the C library's sin_cos and atan2 for
 //! comparison.
 //!
-//! `cargo bench -p knotpath-kinematics` (`-- opw` for the OPW group alone)
+//! `cargo bench -p knotpath-kinematics` (`-- opw` for the OPW group alone, `-- rs-opw` for
+//! the PUMA 560 beside rs-opw-kinematics)
 
 use std::hint::black_box;
 
@@ -118,6 +119,80 @@ fn opw(c: &mut Criterion) {
     g.finish();
 }
 
+/// The PUMA 560 (classic DH model) and rs-opw-kinematics given the same arm as OPW
+/// parameters, on the same 64 poses (random joints within ±π, ±2 on the shoulder and elbow),
+/// all solutions of each, in one run. The parameters were found by matching the two forward
+/// kinematics (a₂ = −a3, b = d3, c1 = d1, c2 = a2, c3 = d4, c4 = d6; offsets π, π/2, −π/2,
+/// 0, 0, π); the bench checks that they agree before it measures.
+fn puma_against_rs_opw(c: &mut Criterion) {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let arm = Puma560Dh::classic();
+    let d = *arm.dimensions();
+    let reference = OPWKinematics::new(Parameters {
+        a1: 0.0,
+        a2: -d.a3,
+        b: d.d3,
+        c1: d.d1,
+        c2: d.a2,
+        c3: d.d4,
+        c4: d.d6,
+        offsets: [PI, FRAC_PI_2, -FRAC_PI_2, 0.0, 0.0, PI],
+        sign_corrections: [1; 6],
+        dof: 6,
+    });
+    let mut rng = knotpath_testkit::Lcg::new(23);
+    let joints: Vec<[f64; 6]> = (0..64)
+        .map(|_| {
+            [
+                rng.uniform(-PI, PI),
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-PI, PI),
+                rng.uniform(-PI, PI),
+                rng.uniform(-PI, PI),
+            ]
+        })
+        .collect();
+    let poses: Vec<_> = joints.iter().map(|q| arm.forward(q)).collect();
+    let rs_poses: Vec<Pose> = poses
+        .iter()
+        .map(|pose| {
+            let (t, r) = (pose.translation.vector, pose.rotation);
+            Pose::from_parts(
+                DVec3::new(t.x, t.y, t.z),
+                DQuat::from_xyzw(r.i, r.j, r.k, r.w),
+            )
+        })
+        .collect();
+    for (q, rs_pose) in joints.iter().zip(&rs_poses) {
+        let r = reference.forward(q);
+        let p = arm.forward(q).translation.vector;
+        assert!(
+            (r.translation - DVec3::new(p.x, p.y, p.z)).length() < 1e-12
+                && r.rotation.dot(rs_pose.rotation).abs() > 1.0 - 1e-12,
+            "the OPW parameters describe the same arm"
+        );
+    }
+    let mut g = c.benchmark_group("puma560 against rs-opw, 64 poses");
+    g.bench_function("knotpath Puma560Dh inverse_all", |b| {
+        b.iter(|| {
+            black_box(&poses)
+                .iter()
+                .map(|p| arm.inverse_all(p).len())
+                .sum::<usize>()
+        })
+    });
+    g.bench_function("rs-opw inverse", |b| {
+        b.iter(|| {
+            black_box(&rs_poses)
+                .iter()
+                .map(|p| reference.inverse(p).len())
+                .sum::<usize>()
+        })
+    });
+    g.finish();
+}
+
 /// What the C library's trigonometry costs per call: why the crate evaluates its own kernels
 /// (six of each per PUMA call would take most of the forward and inverse budgets).
 fn library_trigonometry(c: &mut Criterion) {
@@ -135,6 +210,7 @@ criterion_group!(
     puma_thesis,
     small_arms,
     opw,
+    puma_against_rs_opw,
     library_trigonometry
 );
 criterion_main!(benches);

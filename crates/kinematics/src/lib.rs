@@ -66,7 +66,7 @@ pub mod puma560;
 #[cfg(feature = "serde")]
 mod serde_impls;
 mod sir1;
-mod trig;
+pub mod trig;
 mod two_link;
 mod wrist;
 
@@ -83,6 +83,7 @@ pub use dyn_arm::{DynArm, joint_vector};
 pub use error::{Boundary, KinematicsError, Singularity};
 pub use opw::{Opw, OpwConfiguration, OpwParameters, OpwPreset, UnknownOpwPreset};
 pub use planar_2r::Planar2R;
+pub use pose::{rotation_angle, rotation_vector};
 pub use puma560::{
     CartesianVector, DhLink, PUMA560_ACCELERATION_LIMITS, PUMA560_VELOCITY_LIMITS, Puma560,
     Puma560Dh, Puma560DhDimensions, Puma560Dimensions, dh_chain, mapping,

@@ -16,6 +16,7 @@ use crate::arm::{
 use crate::configuration::Elbow;
 use crate::error::{KinematicsError, all_finite, positive};
 use crate::jacobian::{self, JointScrew};
+use crate::trig::sin_cos_array;
 use crate::two_link;
 
 /// The planar two-link arm.
@@ -79,8 +80,7 @@ impl Planar2R {
     /// The tip position.
     #[must_use]
     pub fn tip(&self, q: &[f64; 2]) -> Point2<f64> {
-        let (s1, c1) = q[0].sin_cos();
-        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        let ([s1, s12], [c1, c12]) = sin_cos_array([q[0], q[0] + q[1]]);
         Point2::new(self.l1 * c1 + self.l2 * c12, self.l1 * s1 + self.l2 * s12)
     }
 
@@ -100,8 +100,7 @@ impl Planar2R {
     /// The Jacobian ∂(X, Y)/∂(θ1, θ2).
     #[must_use]
     pub fn jacobian(&self, q: &[f64; 2]) -> Matrix2<f64> {
-        let (s1, c1) = q[0].sin_cos();
-        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        let ([s1, s12], [c1, c12]) = sin_cos_array([q[0], q[0] + q[1]]);
         Matrix2::new(
             -self.l1 * s1 - self.l2 * s12,
             -self.l2 * s12,

@@ -25,7 +25,7 @@ use std::f64::consts::{FRAC_2_PI, PI};
 
 /// Largest |x| handled by the fast path. Beyond it the two-part reduction constant would lose
 /// exactness (k·π/2 must stay exact in the first part).
-pub(crate) const FAST_RANGE: f64 = 1.0e5;
+pub const FAST_RANGE: f64 = 1.0e5;
 
 /// 1.5·2^52: adding it rounds a double of magnitude below 2^51 to an integer, which then sits
 /// in the low bits of the sum (`f64::round` is a library call on baseline x86-64).
@@ -50,9 +50,15 @@ const C4: f64 = -2.755_731_435_139_066_330_35e-07;
 const C5: f64 = 2.087_572_321_298_174_827_90e-09;
 const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
-/// (sin, cos) of every element.
+/// (sin, cos) of every element: within 2.3e-16 of `f64::sin_cos` for |x| ≤ 1e5, the
+/// library's own value beyond and for NaN.
+///
+/// ```
+/// let (s, c) = knotpath_kinematics::trig::sin_cos_array([0.5, -2.0]);
+/// assert!((s[0] - 0.5f64.sin()).abs() <= 2.3e-16 && (c[1] - (-2.0f64).cos()).abs() <= 2.3e-16);
+/// ```
 #[inline(always)]
-pub(crate) fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for i in 0..N {
@@ -111,9 +117,9 @@ pub(crate) fn branch_angles(pairs: [Option<&[(f64, f64); 6]>; 4]) -> [Option<[f6
     std::array::from_fn(|b| pairs[b].map(|_| std::array::from_fn(|lane| angles[6 * b + lane])))
 }
 
-/// (sin x, cos x).
+/// (sin x, cos x): [`sin_cos_array`] of one angle.
 #[inline(always)]
-pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+pub fn sin_cos(x: f64) -> (f64, f64) {
     let ([s], [c]) = sin_cos_array([x]);
     (s, c)
 }
@@ -142,9 +148,10 @@ const PIO2_LO_ATAN: f64 = 6.123_233_995_736_766_035_87e-17;
 /// π − PI, the low part of π.
 const PI_LO: f64 = 1.224_646_799_147_353_207_2e-16;
 
-/// The four-quadrant arctangent of every y[i]/x[i], as `y[i].atan2(x[i])`.
+/// The four-quadrant arctangent of every y[i]/x[i], as `y[i].atan2(x[i])` (within 1.5 ulps;
+/// the library's value for 0/0, ∞/∞ and NaN).
 #[inline(always)]
-pub(crate) fn atan2_array<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
+pub fn atan2_array<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
     for i in 0..N {
         let (ax, ay) = (x[i].abs(), y[i].abs());
@@ -202,9 +209,9 @@ pub(crate) fn atan2_array<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] 
     out
 }
 
-/// The four-quadrant arctangent of y/x, as `y.atan2(x)`.
+/// The four-quadrant arctangent of y/x, as `y.atan2(x)`: [`atan2_array`] of one pair.
 #[inline(always)]
-pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+pub fn atan2(y: f64, x: f64) -> f64 {
     atan2_array([y], [x])[0]
 }
 

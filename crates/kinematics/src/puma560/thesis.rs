@@ -256,11 +256,12 @@ impl Puma560 {
     /// between k3 = ±1).
     #[must_use]
     pub fn singularity_margins(&self, q: &[f64; 6]) -> SingularityMargins {
-        let (_, wb) = self.arm_plane(q);
+        let (s, c) = sin_cos_array([q[1], q[1] + q[2], q[2] - self.delta, q[4]]);
+        let (_, wb) = self.wrist_in_arm_plane(s[0], c[0], s[1], c[1]);
         SingularityMargins {
             shoulder: Some(wb.abs() / (self.dims.l2 + self.dims.l3)),
-            elbow: Some((q[2] - self.delta).sin().abs()),
-            wrist: Some(q[4].sin().abs()),
+            elbow: Some(s[2].abs()),
+            wrist: Some(s[3].abs()),
         }
     }
 

@@ -15,10 +15,11 @@ pub const LIMIT_SLACK: f64 = 1e-9;
 /// passes one of `arm`'s limits, as [`PipelineError::LimitExceeded`], with the path's own
 /// need (`motion`) where it passes the limit too, and the nearest singularity where it is
 /// near. The velocity and acceleration only with `rates` (a time-scaled plan replaces the
-/// splines' own timing).
+/// splines' own timing), from `peaks` (each joint's exact peak velocity and acceleration).
 pub(crate) fn check<A: Arm>(
     arm: &A,
     splines: &[JointSpline],
+    peaks: &[[knotpath_splines::Peak; 2]],
     motion: &PathJointMotion,
     rates: bool,
 ) -> Result<(), PipelineError> {
@@ -36,7 +37,7 @@ pub(crate) fn check<A: Arm>(
             singularity,
         }
     };
-    for (joint, spline) in splines.iter().enumerate() {
+    for (joint, (spline, peaks)) in splines.iter().zip(peaks).enumerate() {
         if let Some(limits) = arm.limits().get(joint) {
             let (low, high) = spline.range(0);
             if exceeds(-low.value, -(limits.lower - LIMIT_SLACK)) {
@@ -55,16 +56,16 @@ pub(crate) fn check<A: Arm>(
         if !rates {
             continue;
         }
-        for (quantity, derivative, limits, path) in [
+        for (quantity, peak, limits, path) in [
             (
                 Quantity::Velocity,
-                1,
+                peaks[0],
                 arm.velocity_limits(),
                 &motion.velocity,
             ),
             (
                 Quantity::Acceleration,
-                2,
+                peaks[1],
                 arm.acceleration_limits(),
                 &motion.acceleration,
             ),
@@ -72,7 +73,6 @@ pub(crate) fn check<A: Arm>(
             let Some(&limit) = limits.get(joint) else {
                 continue;
             };
-            let peak = spline.peak(derivative);
             if exceeds(peak.value.abs(), limit) {
                 let own = path
                     .get(joint)

@@ -49,7 +49,7 @@ pub use error::{PipelineError, Quantity, RefinementLimit};
 pub use grading::GRADING_RATIO;
 pub use limits::LIMIT_SLACK;
 pub use report::{JointSummary, PipelineReport, PlannedPath};
-pub use spline::{JointSpline, SplineChoice};
+pub use spline::{JointCursor, JointSpline, SplineChoice};
 #[cfg(feature = "tracking")]
 pub use timing::motor_rate_limits;
 pub use timing::{
@@ -63,6 +63,7 @@ use knotpath_cartesian::{
 };
 use knotpath_kinematics::Arm;
 use knotpath_profiles::{Profile, Trajectory};
+use knotpath_splines::Peak;
 use knotpath_timing::TimingOptions;
 #[cfg(feature = "tracking")]
 use knotpath_tracking::{StepperMotor, TrackingSettings, track};
@@ -350,6 +351,7 @@ where
 
         // The path's own joint motion at the check's instants, beside the splines'.
         let mut sampled_acceleration = vec![JointPeak::default(); joints];
+        let mut cursors: Vec<JointCursor<'_>> = splines.iter().map(JointSpline::cursor).collect();
         let motion = path_joint_motion_with(
             self.arm,
             self.configuration,
@@ -357,8 +359,8 @@ where
             &times,
             self.check_samples.min(PATH_MOTION_SAMPLES),
             |state| {
-                for (peak, spline) in sampled_acceleration.iter_mut().zip(&splines) {
-                    let a = spline.state(state.time).acceleration;
+                for (peak, cursor) in sampled_acceleration.iter_mut().zip(&mut cursors) {
+                    let a = cursor.state(state.time).acceleration;
                     if a.abs() > peak.value.abs() || (a.is_nan() && !peak.value.is_nan()) {
                         *peak = JointPeak {
                             value: a,
@@ -368,6 +370,9 @@ where
                 }
             },
         )?;
+        drop(cursors);
+        // Each joint's exact peak velocity and acceleration, for the limits and the report.
+        let peaks: Vec<[Peak; 2]> = splines.iter().map(|s| [s.peak(1), s.peak(2)]).collect();
         let nearest_singularity = motion.nearest_singularity();
         if enforce {
             if let Some(pass) = nearest_singularity.filter(SingularityPass::is_near) {
@@ -379,7 +384,7 @@ where
             if let Some(jump) = motion.jump {
                 return Err(jump.error().into());
             }
-            limits::check(self.arm, &splines, &motion, self.timing.is_none())?;
+            limits::check(self.arm, &splines, &peaks, &motion, self.timing.is_none())?;
         }
 
         let splines = Trajectory::new(splines).map_err(|_| PipelineError::NoJoints)?;
@@ -442,8 +447,8 @@ where
                     start,
                     end,
                     continuity: s.continuity(),
-                    peak_velocity: s.peak(1),
-                    peak_acceleration: s.peak(2),
+                    peak_velocity: peaks[j][0],
+                    peak_acceleration: peaks[j][1],
                     sampled_peak_acceleration: sampled_acceleration[j],
                     path_peak_velocity: motion.velocity[j],
                     path_peak_acceleration: path_acceleration,
@@ -526,11 +531,13 @@ where
                     .map_err(|source| PipelineError::Spline { joint: j, source })
             })
             .collect::<Result<Vec<_>, _>>()?;
+        let mut cursors: Vec<JointCursor<'_>> = splines.iter().map(JointSpline::cursor).collect();
         let check = check_trajectory(self.arm, self.path, &times, self.check_samples, |t, q| {
-            for (q, s) in q.as_mut().iter_mut().zip(&splines) {
+            for (q, s) in q.as_mut().iter_mut().zip(&mut cursors) {
                 *q = s.position(t);
             }
         })?;
+        drop(cursors);
         Ok(Fitted { splines, check })
     }
 

@@ -3,7 +3,7 @@
 
 use knotpath_profiles::{Profile, State};
 use knotpath_splines::{
-    ChordDeviation, Continuity, EndState, Peak, QuarticSpline, QuinticSpline, SplineError,
+    ChordDeviation, Continuity, Cursor, EndState, Peak, QuarticSpline, QuinticSpline, SplineError,
     Stability,
 };
 
@@ -114,6 +114,15 @@ impl JointSpline {
         }
     }
 
+    /// A cursor for sampling at (mostly) increasing times without a search per sample.
+    #[must_use]
+    pub fn cursor(&self) -> JointCursor<'_> {
+        match self {
+            Self::Quartic(q) => JointCursor::Quartic(q.cursor()),
+            Self::Quintic(q) => JointCursor::Quintic(q.cursor()),
+        }
+    }
+
     /// The exact peak of the `derivative`-th derivative (1 velocity, 2 acceleration).
     #[must_use]
     pub fn peak(&self, derivative: usize) -> Peak {
@@ -158,6 +167,37 @@ impl JointSpline {
         match self {
             Self::Quartic(q) => q.chord_deviation(),
             Self::Quintic(q) => q.chord_deviation(),
+        }
+    }
+}
+
+/// Evaluates a [`JointSpline`] at a sequence of times, remembering the current piece (the
+/// splines crate's [`Cursor`]): the same values as [`Profile::state`], without its binary
+/// search for increasing times.
+#[derive(Debug, Clone)]
+pub enum JointCursor<'a> {
+    /// Over a quartic spline.
+    Quartic(Cursor<'a, 5>),
+    /// Over the quintic reference.
+    Quintic(Cursor<'a, 6>),
+}
+
+impl JointCursor<'_> {
+    /// Position, velocity, acceleration and jerk at `t`.
+    #[inline]
+    pub fn state(&mut self, t: f64) -> State {
+        match self {
+            Self::Quartic(c) => c.state(t),
+            Self::Quintic(c) => c.state(t),
+        }
+    }
+
+    /// The position at `t`.
+    #[inline]
+    pub fn position(&mut self, t: f64) -> f64 {
+        match self {
+            Self::Quartic(c) => c.position(t),
+            Self::Quintic(c) => c.position(t),
         }
     }
 }
