@@ -1,7 +1,9 @@
 //! Criterion benches of the splines: building through 100 knots (Procedures 1 and 2, Chang's
 //! method, the quintic reference, the via-point cubics, the interpolating C² cubic), the
 //! interpolating cubic through 10 and 1000 knots, and evaluating a sample, with the cursor
-//! (monotone times) and by binary search (random times).
+//! (monotone times) and by binary search (random times); building through 33 knots (every
+//! method), and on those 32 pieces the exact peaks and ranges of a quartic and of the quintic,
+//! `continuity()` and `chord_deviation()`.
 //!
 //! `cargo bench -p knotpath-splines`
 
@@ -140,5 +142,83 @@ fn evaluate(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, build, build_interpolating, evaluate);
+/// Building through 33 knots (32 pieces): every method.
+fn build_33(c: &mut Criterion) {
+    let (t, y) = knots_of(33);
+    let mut g = c.benchmark_group("build through 33 knots");
+    g.bench_function("procedure 1", |b| {
+        b.iter(|| QuarticSpline::procedure1(black_box(&t), black_box(&y), START, END))
+    });
+    g.bench_function("procedure 2", |b| {
+        b.iter(|| QuarticSpline::procedure2(black_box(&t), black_box(&y), START, END))
+    });
+    g.bench_function("chang", |b| {
+        b.iter(|| QuarticSpline::chang(black_box(&t), black_box(&y), START, START, END))
+    });
+    g.bench_function("reference quintic", |b| {
+        b.iter(|| QuinticSpline::clamped(black_box(&t), black_box(&y), START, END))
+    });
+    g.bench_function("via-point cubics (heuristic velocities)", |b| {
+        b.iter(|| CubicSpline::with_heuristic(black_box(&t), black_box(&y), 0.0, 0.0))
+    });
+    g.bench_function("interpolating cubic (not-a-knot)", |b| {
+        b.iter(|| InterpolatingCubic::new(black_box(&t), black_box(&y), CubicBoundary::NotAKnot))
+    });
+    g.finish();
+}
+
+/// Exact peaks and ranges, breakpoint jumps and chord deviation of the 32-piece quartic
+/// (Procedure 1) and quintic reference through 33 knots.
+fn extrema(c: &mut Criterion) {
+    let (t, y) = knots_of(33);
+    let (Ok(quartic), Ok(quintic)) = (
+        QuarticSpline::procedure1(&t, &y, START, END),
+        QuinticSpline::clamped(&t, &y, START, END),
+    ) else {
+        panic!("the bench knots are valid");
+    };
+    let mut g = c.benchmark_group("32-piece quartic");
+    let pieces = quartic.piecewise();
+    for d in 0..3 {
+        g.bench_function(format!("peak({d})"), |b| {
+            b.iter(|| black_box(pieces).peak(black_box(d)))
+        });
+    }
+    g.bench_function("range(2)", |b| {
+        b.iter(|| black_box(pieces).range(black_box(2)))
+    });
+    g.bench_function("continuity()", |b| {
+        b.iter(|| black_box(pieces).continuity())
+    });
+    g.bench_function("chord_deviation()", |b| {
+        b.iter(|| black_box(&quartic).chord_deviation())
+    });
+    g.finish();
+    let mut g = c.benchmark_group("32-piece quintic");
+    let pieces = quintic.piecewise();
+    for d in 0..3 {
+        g.bench_function(format!("peak({d})"), |b| {
+            b.iter(|| black_box(pieces).peak(black_box(d)))
+        });
+    }
+    g.bench_function("range(2)", |b| {
+        b.iter(|| black_box(pieces).range(black_box(2)))
+    });
+    g.bench_function("continuity()", |b| {
+        b.iter(|| black_box(pieces).continuity())
+    });
+    g.bench_function("chord_deviation()", |b| {
+        b.iter(|| black_box(&quintic).chord_deviation())
+    });
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    build,
+    build_interpolating,
+    evaluate,
+    build_33,
+    extrema
+);
 criterion_main!(benches);
