@@ -3,12 +3,13 @@
 //! each derivative at the breakpoints (how continuous the spline really is, rounding
 //! included).
 //!
-//! The roots of a piece's polynomial on [0, h] are isolated by recursion on its derivatives:
-//! the roots of p′ split [0, h] into intervals on which p is monotone, and each interval whose
-//! ends differ in sign holds exactly one root, found by bisection to the last bit. No
-//! allocation: a piece has degree below [`MAX_COEFFICIENTS`].
+//! The roots of the next derivative on each piece come from closed forms up to degree 4
+//! (every spline of the crate), polished by Newton's method, and from bisection between
+//! critical points beyond (the `roots` module). No allocation: a piece has degree below
+//! [`MAX_COEFFICIENTS`].
 
 use crate::PiecewisePolynomial;
+use crate::roots::{Roots, falling, horner, roots_in};
 
 /// The most coefficients a piece may have for [`PiecewisePolynomial::peak`] (degree 7); the
 /// crate's splines have 4 (cubic), 5 (quartic) and 6 (quintic).
@@ -64,11 +65,16 @@ impl<const K: usize> PiecewisePolynomial<K> {
     /// ```
     #[must_use]
     pub fn peak(&self, derivative: usize) -> Peak {
+        self.peak_by(derivative, roots_in)
+    }
+
+    /// [`peak`](Self::peak) with the roots of each piece from `roots`.
+    fn peak_by(&self, derivative: usize, roots: impl Fn(&[f64], f64, &mut Roots) -> usize) -> Peak {
         let mut peak = Peak {
             value: 0.0,
             time: self.times()[0],
         };
-        self.candidates(derivative, |value, time| peak.offer(value, time));
+        self.candidates(derivative, roots, |value, time| peak.offer(value, time));
         peak
     }
 
@@ -86,13 +92,22 @@ impl<const K: usize> PiecewisePolynomial<K> {
     /// ```
     #[must_use]
     pub fn range(&self, derivative: usize) -> (Peak, Peak) {
+        self.range_by(derivative, roots_in)
+    }
+
+    /// [`range`](Self::range) with the roots of each piece from `roots`.
+    fn range_by(
+        &self,
+        derivative: usize,
+        roots: impl Fn(&[f64], f64, &mut Roots) -> usize,
+    ) -> (Peak, Peak) {
         let start = Peak {
             value: f64::NAN,
             time: self.times()[0],
         };
         let (mut low, mut high) = (start, start);
         let mut seen_nan = false;
-        self.candidates(derivative, |value, time| {
+        self.candidates(derivative, roots, |value, time| {
             if value.is_nan() {
                 if !seen_nan {
                     seen_nan = true;
@@ -116,22 +131,55 @@ impl<const K: usize> PiecewisePolynomial<K> {
 
     /// Every candidate for an extremum of q⁽ᵈ⁾: on each piece its ends and the roots of
     /// q⁽ᵈ⁺¹⁾ inside it, as (value, time).
-    fn candidates(&self, derivative: usize, mut visit: impl FnMut(f64, f64)) {
+    fn candidates(
+        &self,
+        derivative: usize,
+        roots_of: impl Fn(&[f64], f64, &mut Roots) -> usize,
+        visit: impl FnMut(f64, f64),
+    ) {
         const { assert!(K <= MAX_COEFFICIENTS, "pieces of degree 7 at most") };
-        for (i, c) in self.coefficients().iter().enumerate() {
-            let (t0, h) = (self.times()[i], self.times()[i + 1] - self.times()[i]);
-            let mut p = [0.0; MAX_COEFFICIENTS];
-            let m = derive(c, derivative, &mut p);
-            let p = &p[..m];
-            visit(horner(p, 0.0), t0);
-            let mut dp = [0.0; MAX_COEFFICIENTS];
-            let dm = derive(p, 1, &mut dp);
-            let mut roots = [0.0; MAX_COEFFICIENTS];
-            let nr = roots_in(&dp[..dm], h, &mut roots);
-            for &s in &roots[..nr] {
-                visit(horner(p, s), t0 + s);
+        // One loop per length of q⁽ᵈ⁾, so that the work on each piece unrolls.
+        match K.saturating_sub(derivative) {
+            0 => self.candidates_of::<0>(derivative, roots_of, visit),
+            1 => self.candidates_of::<1>(derivative, roots_of, visit),
+            2 => self.candidates_of::<2>(derivative, roots_of, visit),
+            3 => self.candidates_of::<3>(derivative, roots_of, visit),
+            4 => self.candidates_of::<4>(derivative, roots_of, visit),
+            5 => self.candidates_of::<5>(derivative, roots_of, visit),
+            6 => self.candidates_of::<6>(derivative, roots_of, visit),
+            7 => self.candidates_of::<7>(derivative, roots_of, visit),
+            _ => self.candidates_of::<MAX_COEFFICIENTS>(derivative, roots_of, visit),
+        }
+    }
+
+    /// [`candidates`](Self::candidates) where q⁽ᵈ⁾ has `M` = K − d coefficients.
+    fn candidates_of<const M: usize>(
+        &self,
+        derivative: usize,
+        roots_of: impl Fn(&[f64], f64, &mut Roots) -> usize,
+        mut visit: impl FnMut(f64, f64),
+    ) {
+        let factors = falling(derivative);
+        for (c, t) in self.coefficients().iter().zip(self.times().windows(2)) {
+            let (t0, h) = (t[0], t[1] - t[0]);
+            // q⁽ᵈ⁾ and q⁽ᵈ⁺¹⁾ of the piece, ascending.
+            let mut p = [0.0; M];
+            if let Some(tail) = c.get(derivative..).and_then(|x| x.first_chunk::<M>()) {
+                for ((pk, ck), factor) in p.iter_mut().zip(tail).zip(factors) {
+                    *pk = ck * factor;
+                }
             }
-            visit(horner(p, h), t0 + h);
+            let mut dp = [0.0; M];
+            for (k, &pk) in p.iter().enumerate().skip(1) {
+                dp[k - 1] = pk * k as f64;
+            }
+            visit(horner(&p, 0.0), t0);
+            let mut roots = [0.0; MAX_COEFFICIENTS];
+            let nr = roots_of(&dp[..M.saturating_sub(1)], h, &mut roots);
+            for &s in &roots[..nr] {
+                visit(horner(&p, s), t0 + s);
+            }
+            visit(horner(&p, h), t0 + h);
         }
     }
 
@@ -169,123 +217,5 @@ impl<const K: usize> PiecewisePolynomial<K> {
     }
 }
 
-/// The `order`-th derivative of the ascending coefficients `c` into `out`; returns how many
-/// coefficients it has (0 for the zero polynomial).
-fn derive(c: &[f64], order: usize, out: &mut [f64; MAX_COEFFICIENTS]) -> usize {
-    let m = c.len().saturating_sub(order);
-    for (k, slot) in out.iter_mut().enumerate().take(m) {
-        let factor: f64 = (k + 1..=k + order).map(|j| j as f64).product();
-        *slot = c[k + order] * factor;
-    }
-    m
-}
-
-fn horner(c: &[f64], s: f64) -> f64 {
-    c.iter().rev().fold(0.0, |acc, &ck| acc * s + ck)
-}
-
-/// The roots of the polynomial `c` (ascending) in (0, h] (h itself only where bisection ends
-/// there), in increasing order,
-/// written to `out`; returns their number. Roots of even multiplicity (where the polynomial
-/// touches zero without changing sign) are found only if they are exact zeros at a critical
-/// point; for peaks they do not matter (they are not extrema of the antiderivative).
-fn roots_in(c: &[f64], h: f64, out: &mut [f64; MAX_COEFFICIENTS]) -> usize {
-    // Trailing zero coefficients do not raise the degree.
-    let m = c.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
-    let c = &c[..m];
-    if m <= 1 {
-        return 0; // a nonzero constant, or the zero polynomial (no isolated roots)
-    }
-    // The critical points split (0, h) into monotone stretches.
-    let mut dc = [0.0; MAX_COEFFICIENTS];
-    let dm = derive(c, 1, &mut dc);
-    let mut critical = [0.0; MAX_COEFFICIENTS];
-    let nc = roots_in(&dc[..dm], h, &mut critical);
-    let mut n = 0;
-    let mut a = 0.0;
-    for &b in critical[..nc].iter().chain(std::iter::once(&h)) {
-        let (fa, fb) = (horner(c, a), horner(c, b));
-        if fb == 0.0 && b < h {
-            push(out, &mut n, b);
-        } else if fa != 0.0 && fa.signum() != fb.signum() {
-            push(out, &mut n, bisect(c, a, b, fa));
-        }
-        a = b;
-    }
-    n
-}
-
-fn push(out: &mut [f64; MAX_COEFFICIENTS], n: &mut usize, x: f64) {
-    if *n < MAX_COEFFICIENTS && (*n == 0 || out[*n - 1] < x) {
-        out[*n] = x;
-        *n += 1;
-    }
-}
-
-/// The root of `c` in (a, b), where `c(a)` = `fa` and `c(b)` differ in sign: bisection until
-/// the interval cannot shrink.
-fn bisect(c: &[f64], mut a: f64, mut b: f64, mut fa: f64) -> f64 {
-    if a.is_nan() || b.is_nan() || a >= b {
-        return f64::NAN;
-    }
-    loop {
-        let mid = 0.5 * (a + b);
-        if mid <= a || mid >= b {
-            return mid;
-        }
-        let fm = horner(c, mid);
-        if fm == 0.0 {
-            return mid;
-        }
-        if fm.signum() == fa.signum() {
-            a = mid;
-            fa = fm;
-        } else {
-            b = mid;
-        }
-    }
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn roots_of_a_cubic_with_three_roots() {
-        // (s − 0.2)(s − 0.5)(s − 0.9) = s³ − 1.6 s² + 0.73 s − 0.09
-        let c = [-0.09, 0.73, -1.6, 1.0];
-        let mut out = [0.0; MAX_COEFFICIENTS];
-        let n = roots_in(&c, 1.0, &mut out);
-        assert_eq!(n, 3);
-        for (r, e) in out[..n].iter().zip([0.2, 0.5, 0.9]) {
-            assert!((r - e).abs() < 1e-15, "{r} vs {e}");
-        }
-    }
-
-    #[test]
-    fn two_close_roots_in_one_stretch_are_both_found() {
-        // (s − 0.5)(s − 0.501): the derivative's root separates them. (Closer roots are
-        // ill-conditioned: a root moves by about ε / |p′(r)| = ε / (r₂ − r₁).)
-        let (r1, r2) = (0.5, 0.501);
-        let c = [r1 * r2, -(r1 + r2), 1.0];
-        let mut out = [0.0; MAX_COEFFICIENTS];
-        let n = roots_in(&c, 1.0, &mut out);
-        assert_eq!(n, 2);
-        assert!((out[0] - r1).abs() < 1e-12 && (out[1] - r2).abs() < 1e-12);
-    }
-
-    #[test]
-    fn constants_and_zero_have_no_roots() {
-        let mut out = [0.0; MAX_COEFFICIENTS];
-        assert_eq!(roots_in(&[3.0], 1.0, &mut out), 0);
-        assert_eq!(roots_in(&[0.0, 0.0], 1.0, &mut out), 0);
-    }
-
-    #[test]
-    fn derivatives_of_ascending_coefficients() {
-        let mut out = [0.0; MAX_COEFFICIENTS];
-        // p = 1 + 2s + 3s² + 4s³: p'' = 6 + 24 s
-        let m = derive(&[1.0, 2.0, 3.0, 4.0], 2, &mut out);
-        assert_eq!(&out[..m], &[6.0, 24.0]);
-    }
-}
+mod reference;

@@ -63,6 +63,7 @@ mod interpolating;
 mod piecewise;
 mod quartic;
 mod quintic;
+mod roots;
 mod stability;
 mod tridiagonal;
 
