@@ -53,7 +53,7 @@ fn build(c: &mut Criterion) {
     g.bench_function("chang", |b| {
         b.iter(|| QuarticSpline::chang(black_box(&t), black_box(&y), START, START, END))
     });
-    g.bench_function("quintic reference (faer sparse Cholesky)", |b| {
+    g.bench_function("quintic reference (block Cholesky)", |b| {
         b.iter(|| QuinticSpline::clamped(black_box(&t), black_box(&y), START, END))
     });
     g.bench_function("via-point cubics (heuristic velocities)", |b| {

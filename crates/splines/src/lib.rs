@@ -25,7 +25,7 @@
 //!   or several with common times ([`InterpolatingCubic::trajectory`],
 //!   [`InterpolatingCubic::trajectory_clamped`]).
 //! - [`QuinticSpline`]: the reference, the clamped least-jerk (C⁴) quintic spline, solved
-//!   globally as a banded system with faer.
+//!   globally as a block-tridiagonal system by block Cholesky.
 //!
 //! Every spline implements [`Profile`](knotpath_profiles::Profile) (binary search per
 //! sample) and offers a [`Cursor`] for monotone sampling without search. Nothing allocates
@@ -54,6 +54,7 @@
 //! # Ok::<(), knotpath_splines::SplineError>(())
 //! ```
 
+mod block_tridiagonal;
 mod chord_deviation;
 mod cubic;
 mod end_state;

@@ -108,6 +108,21 @@ fn chord_deviation_agrees_with_simpson() {
     }
 }
 
+/// Intervals so uneven (1e-70 s beside 1 s) that the system's entries overflow: the solve
+/// refuses the pivot and says so, rather than returning NaN coefficients.
+#[test]
+fn an_overflowing_system_is_singular() {
+    let result = QuinticSpline::clamped(&[0.0, 1e-70, 1.0], &[0.0, 1.0, 0.0], START, END);
+    assert!(
+        matches!(
+            &result,
+            Err(SplineError::Singular { method: "QuinticSpline::clamped", reason })
+                if reason.contains("knot 1")
+        ),
+        "{result:?}"
+    );
+}
+
 #[test]
 fn bad_input() {
     assert_eq!(
