@@ -370,8 +370,10 @@ fn grid_for(
 }
 
 /// Tracks one joint (`joint` its index, for errors) over the whole grid: joint by joint, the
-/// tracker's state stays in registers; the profile is sampled a block of step times at a time
-/// into a stack buffer.
+/// tracker's state stays in registers. The profile is sampled a block of step times at a time,
+/// straight into the recorded positions (or into a stack buffer when they are not kept); the
+/// shaft's angles of a block go to a stack buffer, from which the errors are tallied and the
+/// commanded positions copied once the block is stepped.
 fn track_joint<P: Profile>(
     joint: usize,
     profile: &P,
@@ -381,7 +383,8 @@ fn track_joint<P: Profile>(
     settings: &TrackingSettings,
 ) -> Result<JointTrack, TrackingError> {
     let mut times = [0.0; BLOCK];
-    let mut positions = [0.0; BLOCK];
+    let mut buffer = [0.0; BLOCK];
+    let mut angles = [0.0; BLOCK];
     let initial_rate = match settings.start {
         MotorStart::AtRest => 0.0,
         MotorStart::Moving => {
@@ -402,43 +405,70 @@ fn track_joint<P: Profile>(
         initial_rate,
         grid.index_at_or_after(profile.end_time()),
         grid,
-        settings.record_positions,
     );
     let mut ahead = LookAhead::new(profile, motor, grid, settings.look_ahead);
     let farthest = EXACT_STEPS * motor.resolution();
+    let record = settings.record_positions;
+    let mut desired = if record {
+        vec![0.0; grid.count]
+    } else {
+        Vec::new()
+    };
+    let mut commanded = Vec::with_capacity(if record { grid.count } else { 0 });
     let mut block_start = 0;
     while block_start < grid.count {
         let len = BLOCK.min(grid.count - block_start);
-        for (i, t) in times[..len].iter_mut().enumerate() {
+        let times = &mut times[..len];
+        for (i, t) in times.iter_mut().enumerate() {
             *t = step_time(grid.start, grid.period, block_start + i);
         }
-        profile.sample_positions(&times[..len], &mut positions[..len]);
-        if let Some(i) = positions[..len]
-            .iter()
-            .position(|p| !p.is_finite() || p.abs() > farthest)
-        {
-            let (time, position) = (times[i], positions[i]);
-            return Err(if position.is_finite() {
-                TrackingError::OutOfRange {
-                    joint,
-                    time,
-                    position,
-                    steps: position / motor.resolution(),
-                }
-            } else {
-                TrackingError::NonFiniteProfile {
-                    joint,
-                    time,
-                    value: position,
-                }
-            });
-        }
-        for i in 0..len {
-            tracker.step(block_start + i, times[i], positions[i], grid, &mut ahead);
+        let positions = if record {
+            &mut desired[block_start..block_start + len]
+        } else {
+            &mut buffer[..len]
+        };
+        profile.sample_positions(times, positions);
+        check_samples(joint, motor, times, positions, farthest)?;
+        let angles = &mut angles[..len];
+        tracker.block(block_start, times, positions, angles, &mut ahead);
+        if record {
+            commanded.extend_from_slice(angles);
         }
         block_start += len;
     }
-    Ok(tracker.finish(grid.count))
+    Ok(tracker.finish(grid, desired, commanded))
+}
+
+/// Checks a block of the profile's samples: finite and within 2⁵³ steps (`farthest` rad).
+/// One branch-free pass; the error names the first bad sample.
+fn check_samples(
+    joint: usize,
+    motor: &StepperMotor,
+    times: &[f64],
+    positions: &[f64],
+    farthest: f64,
+) -> Result<(), TrackingError> {
+    // False for a NaN, and for an infinity (farthest is finite).
+    let within = |p: &f64| p.abs() <= farthest;
+    if positions.iter().fold(true, |all, p| all & within(p)) {
+        return Ok(());
+    }
+    let i = positions.iter().position(|p| !within(p)).unwrap_or(0);
+    let (time, position) = (times[i], positions[i]);
+    Err(if position.is_finite() {
+        TrackingError::OutOfRange {
+            joint,
+            time,
+            position,
+            steps: position / motor.resolution(),
+        }
+    } else {
+        TrackingError::NonFiniteProfile {
+            joint,
+            time,
+            value: position,
+        }
+    })
 }
 
 /// The most step times by which the look-ahead's reading may lie past the end of the motor's
@@ -597,7 +627,12 @@ struct Tally {
     reversals: u64,
     last_direction: Option<Direction>,
     peak_step_rate: f64,
-    limit: Option<LimitReport>,
+    /// The first limit that bound, and when.
+    first_limit: Option<(Limit, f64)>,
+    /// The last step time at which a limit bound.
+    last_limit_time: f64,
+    rate_steps: usize,
+    acceleration_steps: usize,
 }
 
 impl Tally {
@@ -614,22 +649,58 @@ impl Tally {
             reversals: 0,
             last_direction: None,
             peak_step_rate: 0.0,
-            limit: None,
+            first_limit: None,
+            last_limit_time: start,
+            rate_steps: 0,
+            acceleration_steps: 0,
         }
     }
 
-    /// Counts the error at step time `time`; `half_step` already includes rounding.
-    #[inline]
-    fn error(&mut self, time: f64, error: f64, half_step: f64) {
-        let size = error.abs();
-        if size > self.max_error {
-            self.max_error = size;
-            self.max_error_time = time;
+    /// Counts the errors `positions` − `angles` of a block of step times at `times`, the
+    /// first of them step time `first`; `end_index` is the profile's end, `half_step`
+    /// (rad) half a step with room for rounding. In step-time order, so the sum of squares
+    /// is the same as counted one by one.
+    fn errors(
+        &mut self,
+        first: usize,
+        times: &[f64],
+        positions: &[f64],
+        angles: &[f64],
+        end_index: usize,
+        half_step: f64,
+    ) {
+        let (mut max, mut max_at) = (self.max_error, usize::MAX);
+        let mut lagging = usize::MAX;
+        let mut sum = self.sum_squares;
+        for (i, (&position, &angle)) in positions.iter().zip(angles).enumerate() {
+            let error = position - angle;
+            let size = error.abs();
+            if size > max {
+                max = size;
+                max_at = i;
+            }
+            if size > half_step + 4.0 * f64::EPSILON * position.abs() {
+                lagging = i;
+            }
+            sum += error * error;
         }
-        if size > half_step {
-            self.lagging_until = Some(time);
+        self.sum_squares = sum;
+        if max_at != usize::MAX {
+            self.max_error = max;
+            self.max_error_time = times[max_at];
         }
-        self.sum_squares += error * error;
+        if lagging != usize::MAX {
+            self.lagging_until = Some(times[lagging]);
+        }
+        if let Some(last) = positions.len().checked_sub(1) {
+            self.final_error = positions[last] - angles[last];
+        }
+        if let Some(i) = end_index
+            .checked_sub(first)
+            .filter(|&i| i < positions.len())
+        {
+            self.end_error = positions[i] - angles[i];
+        }
     }
 
     /// Counts a pulse train.
@@ -645,22 +716,29 @@ impl Tally {
     /// Counts a limit that bound at step time `time`.
     #[inline]
     fn limit(&mut self, time: f64, limit: Limit) {
-        let report = self.limit.get_or_insert(LimitReport {
-            first: limit,
-            first_time: time,
-            last_time: time,
-            rate_steps: 0,
-            acceleration_steps: 0,
-        });
-        report.last_time = time;
-        match limit {
-            Limit::Rate => report.rate_steps += 1,
-            Limit::Acceleration => report.acceleration_steps += 1,
+        if self.first_limit.is_none() {
+            self.first_limit = Some((limit, time));
         }
+        self.last_limit_time = time;
+        match limit {
+            Limit::Rate => self.rate_steps += 1,
+            Limit::Acceleration => self.acceleration_steps += 1,
+        }
+    }
+
+    /// Where the limits bound, if they did.
+    fn limit_report(&self) -> Option<LimitReport> {
+        self.first_limit.map(|(first, first_time)| LimitReport {
+            first,
+            first_time,
+            last_time: self.last_limit_time,
+            rate_steps: self.rate_steps,
+            acceleration_steps: self.acceleration_steps,
+        })
     }
 }
 
-/// One joint's tracking state: its motor's step generator, the shaft and what is recorded.
+/// One joint's tracking state: its motor's step generator, the shaft and what is counted.
 struct JointTracker {
     resolution: f64,
     per_radian: f64,
@@ -668,16 +746,15 @@ struct JointTracker {
     half_step: f64,
     max_pulses: u32,
     end_index: usize,
-    record: bool,
     ramp: Ramp,
     /// The top step rate at this period, steps/s.
     step_rate_limit: f64,
     shaft: i64,
     /// The profile at the last step time, steps.
     previous: f64,
+    /// The last step time stepped, s.
+    last_time: f64,
     pulses: Vec<Pulse>,
-    desired: Vec<f64>,
-    commanded: Vec<f64>,
     tally: Tally,
 }
 
@@ -689,10 +766,8 @@ impl JointTracker {
         initial_rate: f64,
         end_index: usize,
         grid: &Grid,
-        record: bool,
     ) -> Self {
         let resolution = motor.resolution();
-        let capacity = if record { grid.count } else { 0 };
         let max_rate = motor.max_step_rate_at(grid.period);
         let mut ramp = Ramp::at_rest(0.0, max_rate, motor.max_step_acceleration(), grid.period);
         ramp.rate = initial_rate.clamp(-max_rate, max_rate);
@@ -702,79 +777,115 @@ impl JointTracker {
             half_step: 0.5 * resolution * (1.0 + 1e-9),
             max_pulses,
             end_index,
-            record,
             ramp,
             step_rate_limit: max_rate,
             shaft: 0,
             previous: 0.0,
+            last_time: grid.start,
             pulses: Vec::new(),
-            desired: Vec::with_capacity(capacity),
-            commanded: Vec::with_capacity(capacity),
             tally: Tally::new(grid.start),
         }
     }
 
-    /// Step time k at `time`, where the profile is at `position` rad (finite). Always inlined
-    /// into the per-joint loop, which keeps the state in registers (measured: 10 % faster).
-    #[inline(always)]
-    fn step(&mut self, k: usize, time: f64, position: f64, grid: &Grid, ahead: &mut impl Ahead) {
-        let target = position * self.per_radian;
-        if k == 0 {
-            // At rest on the nearest step.
-            self.ramp.position = target;
-            self.shaft = target.round() as i64;
-        } else {
-            if let Some(limit) = self.ramp.advance(self.previous, target, k, ahead) {
-                self.tally.limit(times_before(grid, k), limit);
-            }
-            let next = choose_step(self.shaft, self.ramp.position, self.max_pulses);
-            if next != self.shaft {
-                let direction = if next > self.shaft {
-                    Direction::Forward
-                } else {
-                    Direction::Reverse
-                };
-                let count = next.abs_diff(self.shaft) as u32;
-                self.pulses.push(Pulse {
-                    time: times_before(grid, k),
-                    direction,
-                    count,
-                });
-                self.tally.pulses(direction, count);
-                self.shaft = next;
-            }
-            let rate = self.ramp.rate.abs();
-            if rate > self.tally.peak_step_rate {
-                self.tally.peak_step_rate = rate;
+    /// The step times `first`, `first` + 1, … at `times`, where the profile is at
+    /// `positions` rad (finite): moves the shaft, writes its angles (rad) to `angles` and
+    /// counts them. The state lives in locals over the block (the loop's registers).
+    fn block(
+        &mut self,
+        first: usize,
+        times: &[f64],
+        positions: &[f64],
+        angles: &mut [f64],
+        ahead: &mut impl Ahead,
+    ) {
+        let (per_radian, resolution, max_pulses) =
+            (self.per_radian, self.resolution, self.max_pulses);
+        let mut ramp = self.ramp;
+        let (mut shaft, mut previous) = (self.shaft, self.previous);
+        let mut peak = self.tally.peak_step_rate;
+        // The step time before the one stepped: when its pulses are issued.
+        let mut before = self.last_time;
+        let mut from = 0;
+        if first == 0 {
+            if let (Some(&position), Some(angle)) = (positions.first(), angles.first_mut()) {
+                // At rest on the nearest step.
+                let target = position * per_radian;
+                ramp.position = target;
+                shaft = target.round() as i64;
+                previous = target;
+                *angle = shaft as f64 * resolution;
+                before = times[0];
+                from = 1;
             }
         }
-        self.previous = target;
-        let angle = self.shaft as f64 * self.resolution;
-        let error = position - angle;
-        let half_step = self.half_step + 4.0 * f64::EPSILON * position.abs();
-        self.tally.error(time, error, half_step);
-        if k == self.end_index {
-            self.tally.end_error = error;
+        for (k, ((&time, &position), angle)) in times
+            .iter()
+            .zip(positions)
+            .zip(angles.iter_mut())
+            .enumerate()
+            .skip(from)
+        {
+            let target = position * per_radian;
+            if let Some(limit) = ramp.advance(previous, target, first + k, ahead) {
+                self.tally.limit(before, limit);
+            }
+            let next = choose_step(shaft, ramp.position, max_pulses);
+            if next != shaft {
+                self.pulse(before, shaft, next);
+                shaft = next;
+            }
+            let rate = ramp.rate.abs();
+            if rate > peak {
+                peak = rate;
+            }
+            previous = target;
+            *angle = shaft as f64 * resolution;
+            before = time;
         }
-        self.tally.final_error = error;
-        if self.record {
-            self.desired.push(position);
-            self.commanded.push(angle);
-        }
+        self.ramp = ramp;
+        (self.shaft, self.previous) = (shaft, previous);
+        self.tally.peak_step_rate = peak;
+        self.last_time = before;
+        self.tally.errors(
+            first,
+            times,
+            positions,
+            angles,
+            self.end_index,
+            self.half_step,
+        );
     }
 
-    /// The result after `count` step times.
-    fn finish(self, count: usize) -> JointTrack {
+    /// The pulses at step time `time` that move the shaft from `shaft` to `next` steps.
+    #[cold]
+    #[inline(never)]
+    fn pulse(&mut self, time: f64, shaft: i64, next: i64) {
+        let direction = if next > shaft {
+            Direction::Forward
+        } else {
+            Direction::Reverse
+        };
+        let count = next.abs_diff(shaft) as u32;
+        self.pulses.push(Pulse {
+            time,
+            direction,
+            count,
+        });
+        self.tally.pulses(direction, count);
+    }
+
+    /// The result over the grid, with the recorded positions (empty if none were).
+    fn finish(self, grid: &Grid, desired: Vec<f64>, commanded: Vec<f64>) -> JointTrack {
         let tally = self.tally;
         JointTrack {
             pulses: self.pulses,
-            desired: self.desired,
-            commanded: self.commanded,
+            desired,
+            commanded,
             report: JointReport {
                 resolution: self.resolution,
                 max_error: tally.max_error,
                 max_error_time: tally.max_error_time,
-                rms_error: (tally.sum_squares / count as f64).sqrt(),
+                rms_error: (tally.sum_squares / grid.count as f64).sqrt(),
                 end_error: tally.end_error,
                 final_error: tally.final_error,
                 lagging_until: tally.lagging_until,
@@ -782,14 +893,8 @@ impl JointTracker {
                 reversals: tally.reversals,
                 peak_step_rate: tally.peak_step_rate,
                 step_rate_limit: self.step_rate_limit,
-                limit: tally.limit,
+                limit: tally.limit_report(),
             },
         }
     }
-}
-
-/// The step time before step k (k >= 1): when the pulses that reach step k are issued.
-#[inline]
-fn times_before(grid: &Grid, k: usize) -> f64 {
-    step_time(grid.start, grid.period, k - 1)
 }
