@@ -805,28 +805,23 @@ impl JointTracker {
         let mut peak = self.tally.peak_step_rate;
         // The step time before the one stepped: when its pulses are issued.
         let mut before = self.last_time;
+        let len = times.len().min(positions.len()).min(angles.len());
+        let (times, positions, angles) = (&times[..len], &positions[..len], &mut angles[..len]);
         let mut from = 0;
-        if first == 0 {
-            if let (Some(&position), Some(angle)) = (positions.first(), angles.first_mut()) {
-                // At rest on the nearest step.
-                let target = position * per_radian;
-                ramp.position = target;
-                shaft = target.round() as i64;
-                previous = target;
-                *angle = shaft as f64 * resolution;
-                before = times[0];
-                from = 1;
-            }
+        if first == 0 && len > 0 {
+            // At rest on the nearest step.
+            let target = positions[0] * per_radian;
+            ramp.position = target;
+            shaft = target.round() as i64;
+            previous = target;
+            angles[0] = shaft as f64 * resolution;
+            before = times[0];
+            from = 1;
         }
-        for (k, ((&time, &position), angle)) in times
-            .iter()
-            .zip(positions)
-            .zip(angles.iter_mut())
-            .enumerate()
-            .skip(from)
-        {
-            let target = position * per_radian;
-            if let Some(limit) = ramp.advance(previous, target, first + k, ahead) {
+        // Indices below the common length: no bounds checks, and no iterator state.
+        for i in from..len {
+            let target = positions[i] * per_radian;
+            if let Some(limit) = ramp.advance(previous, target, first + i, ahead) {
                 self.tally.limit(before, limit);
             }
             let next = choose_step(shaft, ramp.position, max_pulses);
@@ -839,8 +834,8 @@ impl JointTracker {
                 peak = rate;
             }
             previous = target;
-            *angle = shaft as f64 * resolution;
-            before = time;
+            angles[i] = shaft as f64 * resolution;
+            before = times[i];
         }
         self.ramp = ramp;
         (self.shaft, self.previous) = (shaft, previous);

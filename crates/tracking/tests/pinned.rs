@@ -167,7 +167,10 @@ fn all_cases() -> String {
             },
         ),
     );
-    case("bench splines within", run(&six_splines(0.4), &motors, default));
+    case(
+        "bench splines within",
+        run(&six_splines(0.4), &motors, default),
+    );
     case(
         "bench splines beyond, settle 0.3 s",
         run(
@@ -198,10 +201,7 @@ fn all_cases() -> String {
                 .expect("cubic")
         })
         .collect();
-    case(
-        "cubics",
-        track(&cubics, &motors, &default).expect("tracks"),
-    );
+    case("cubics", track(&cubics, &motors, &default).expect("tracks"));
     out
 }
 
