@@ -1,10 +1,11 @@
 //! Closed forms for the real roots of polynomials of degree 1 to 4, in ascending coefficients
 //! whose leading one is not zero (the caller has dropped negligible leading coefficients).
 //!
-//! Each routine returns its roots unpolished and unsorted, and may return a double root of a
-//! pair whose discriminant rounding has pushed just below zero: an extra candidate is harmless
-//! for the extrema (any point of the interval is one), a missed one is not. The caller
-//! polishes every root by Newton's method on the full polynomial.
+//! Each routine returns its roots unsorted (the cubic and the quartic polish their largest
+//! root before deflating by it, the rest not), and may return a double root of a pair whose
+//! discriminant rounding has pushed just below zero: an extra candidate is harmless for the
+//! extrema (any point of the interval is one), a missed one is not. The caller polishes the
+//! roots of cubics and quartics by Newton's method on the full polynomial.
 
 /// √3 / 2.
 const HALF_SQRT_3: f64 = 0.866_025_403_784_438_6;
