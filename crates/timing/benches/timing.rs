@@ -1,13 +1,18 @@
 //! The time scaling's cost on the toppra reference problem (tests/data/toppra_reference.txt):
 //! 6 joints through 10 random waypoints by the not-a-knot spline, at 100 and 1000 grid points,
-//! the plain TOPP-RA law and the checked, refined one (the default).
+//! the plain TOPP-RA law and the checked, refined one (the default); and the facade's thesis
+//! case (tests/data/thesis_knots.txt): six quintic splines through 33 knots within the arm's
+//! limits, its knots on the grid, at the default options (what `Pipeline::time_scaling` does).
 
 #![allow(missing_docs, clippy::unwrap_used)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use knotpath_profiles::{Limits, Trajectory};
 use knotpath_splines::{CubicBoundary, InterpolatingCubic};
-use knotpath_timing::{TimingOptions, time_optimal};
+use knotpath_timing::{TimingOptions, time_optimal, time_optimal_with};
+
+#[path = "../tests/common/thesis.rs"]
+mod thesis;
 
 fn reference() -> (Trajectory<InterpolatingCubic>, Vec<Limits>) {
     let text = include_str!("../tests/data/toppra_reference.txt");
@@ -32,6 +37,11 @@ fn reference() -> (Trajectory<InterpolatingCubic>, Vec<Limits>) {
 }
 
 fn bench(c: &mut Criterion) {
+    let (path, limits, knots) = thesis::thesis();
+    let options = TimingOptions::default();
+    c.bench_function("thesis case, quintic, default options", |b| {
+        b.iter(|| time_optimal_with(&path, &limits, &knots, &[], &options).unwrap());
+    });
     let (path, limits) = reference();
     for points in [100, 1000] {
         let plain = TimingOptions {

@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used)] // helpers of tests: a failure is the test failing
 #![allow(dead_code)]
 
+pub mod thesis;
 pub mod toppra;
 
 use knotpath_profiles::{Limits, Profile, State, Trajectory};
