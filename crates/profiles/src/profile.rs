@@ -87,10 +87,31 @@ pub trait Profile {
             *slot = self.position(t);
         }
     }
+
+    /// The [`State`] at every time of `times`, written into the same place of `out`.
+    ///
+    /// As [`Profile::sample_positions`], for the whole state: the default evaluates
+    /// [`Profile::state`] time by time, and a profile that can do better overrides it with
+    /// the same values. Increasing times are the fast case. Only the first
+    /// `min(times.len(), out.len())` places are written. Never allocates.
+    ///
+    /// ```
+    /// use knotpath_profiles::{Polynomial, Profile, State};
+    /// let q = Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0)?;
+    /// let mut out = [State::default(); 2];
+    /// q.sample_states(&[0.25, 0.5], &mut out);
+    /// assert_eq!(out, [q.state(0.25), q.state(0.5)]);
+    /// # Ok::<(), knotpath_profiles::ProfileError>(())
+    /// ```
+    fn sample_states(&self, times: &[f64], out: &mut [State]) {
+        for (slot, &t) in out.iter_mut().zip(times) {
+            *slot = self.state(t);
+        }
+    }
 }
 
 /// `impl Profile` for each pointer type given, over `P: Profile + ?Sized`, forwarding every
-/// method (so that a law's own `position` and `sample_positions` are kept).
+/// method (so that a law's own `position`, `sample_positions` and `sample_states` are kept).
 macro_rules! forward_profile {
     ($($pointer:ty),*) => {$(
         impl<P: Profile + ?Sized> Profile for $pointer {
@@ -108,6 +129,9 @@ macro_rules! forward_profile {
             }
             fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
                 (**self).sample_positions(times, out);
+            }
+            fn sample_states(&self, times: &[f64], out: &mut [State]) {
+                (**self).sample_states(times, out);
             }
         }
     )*};

@@ -104,6 +104,36 @@ impl<const K: usize> Profile for PiecewisePolynomial<K> {
             *slot = cursor.position(t);
         }
     }
+
+    /// As [`sample_positions`](Self::sample_positions), for the whole state: the times that
+    /// stay in one piece are evaluated two by two (independent Horner chains the vector unit
+    /// takes together), each exactly as [`Profile::state`] does.
+    fn sample_states(&self, times: &[f64], out: &mut [State]) {
+        let n = times.len().min(out.len());
+        let (times, out) = (&times[..n], &mut out[..n]);
+        let mut cursor = Cursor {
+            spline: self,
+            index: times.first().map_or(0, |&t| self.piece_index(t)),
+        };
+        let last = self.coefficients.len() - 1;
+        let mut k = 0;
+        while k < n {
+            let i = cursor.seek(times[k]);
+            // The run of times the cursor would keep in piece i.
+            let stays = |&t: &f64| !(t < self.times[i] || (i < last && t >= self.times[i + 1]));
+            let run = 1 + times[k + 1..].iter().take_while(|t| stays(t)).count();
+            let state = |t: f64| self.state_of_piece(i, t);
+            let (pairs, rest) = times[k..k + run].as_chunks::<2>();
+            let (slots, rest_slots) = out[k..k + run].as_chunks_mut::<2>();
+            for (t, slot) in pairs.iter().zip(slots) {
+                *slot = [state(t[0]), state(t[1])];
+            }
+            for (&t, slot) in rest.iter().zip(rest_slots) {
+                *slot = state(t);
+            }
+            k += run;
+        }
+    }
 }
 
 /// Evaluates a [`PiecewisePolynomial`] at a sequence of times, remembering the current piece.
@@ -205,7 +235,48 @@ macro_rules! piecewise_spline {
             fn sample_positions(&self, times: &[f64], out: &mut [f64]) {
                 self.piecewise.sample_positions(times, out);
             }
+            fn sample_states(&self, times: &[f64], out: &mut [knotpath_profiles::State]) {
+                self.piecewise.sample_states(times, out);
+            }
         }
     };
 }
 pub(crate) use piecewise_spline;
+
+#[cfg(test)]
+mod tests {
+    use knotpath_profiles::{Profile, State};
+
+    use crate::{EndState, QuinticSpline};
+
+    #[test]
+    fn sampled_states_are_the_searched_ones_bit_for_bit() {
+        let knots = [0.0, 0.3, 0.5, 1.2, 2.0];
+        let q = QuinticSpline::clamped(
+            &knots,
+            &[0.0, 1.0, -0.5, 0.25, 2.0],
+            EndState::new(0.5, -1.0),
+            EndState::REST,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        // Increasing times across every piece and its ends, then some back and forth.
+        let times: Vec<f64> = (0..=230)
+            .map(|k| -0.1 + 0.01 * f64::from(k))
+            .chain(knots)
+            .chain([1.9, 0.1, 0.31, f64::NAN, 0.29, 2.5, -1.0])
+            .collect();
+        let mut sampled = vec![State::default(); times.len()];
+        q.sample_states(&times, &mut sampled);
+        for (&t, s) in times.iter().zip(&sampled) {
+            let want = q.state(t);
+            let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+            assert!(
+                same(s.position, want.position)
+                    && same(s.velocity, want.velocity)
+                    && same(s.acceleration, want.acceleration)
+                    && same(s.jerk, want.jerk),
+                "t = {t}: {s:?} against {want:?}"
+            );
+        }
+    }
+}

@@ -184,4 +184,11 @@ impl Profile for JointSpline {
             Self::Quintic(q) => q.sample_positions(times, out),
         }
     }
+
+    fn sample_states(&self, times: &[f64], out: &mut [State]) {
+        match self {
+            Self::Quartic(q) => q.sample_states(times, out),
+            Self::Quintic(q) => q.sample_states(times, out),
+        }
+    }
 }
