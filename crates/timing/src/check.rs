@@ -32,7 +32,7 @@ pub struct Excess {
 }
 
 impl Excess {
-    const NONE: Self = Self {
+    pub(crate) const NONE: Self = Self {
         ratio: 0.0,
         bound: Bound::EndSpeed,
         time: 0.0,
@@ -78,7 +78,7 @@ impl Worst {
 /// Every joint's velocity and acceleration over its limit (and each speed limit's) at path
 /// parameter `s` moving with (ṡ, s̈), from the path's derivatives there (`states`, with
 /// respect to s) and the speed limits' |dp/ds| (`rates`); the worst kept in `worst`.
-fn rates_from(
+pub(crate) fn rates_from(
     states: &[State],
     rates: &[f64],
     limits: &Checked<'_>,
@@ -111,7 +111,7 @@ fn rates_from(
 
 /// [`rates_from`] with the path evaluated at `s`.
 #[allow(clippy::too_many_arguments)]
-fn rates_at<P: Profile>(
+pub(crate) fn rates_at<P: Profile>(
     path: &Trajectory<P>,
     grid: &GridPath,
     limits: &Checked<'_>,
@@ -128,7 +128,7 @@ fn rates_at<P: Profile>(
 }
 
 /// Each speed limit's |dp/ds| at `s`, into `rates`.
-fn speed_rates(grid: &GridPath, limits: &Checked<'_>, s: f64, rates: &mut Vec<f64>) {
+pub(crate) fn speed_rates(grid: &GridPath, limits: &Checked<'_>, s: f64, rates: &mut Vec<f64>) {
     rates.clear();
     if !limits.speeds.is_empty() {
         let tau = grid.time_at(s);
@@ -139,156 +139,6 @@ fn speed_rates(grid: &GridPath, limits: &Checked<'_>, s: f64, rates: &mut Vec<f6
                 .map(|l| (l.rate)(tau).abs() * grid.span),
         );
     }
-}
-
-/// The most path derivatives [`StageSamples`] keeps (joints × instants, 32 MB of them);
-/// beyond, it evaluates the path at every check.
-const MAX_CACHED: usize = 1 << 20;
-
-/// The instants at which every stage is checked: `per_stage` evenly spaced values of s on
-/// each stage, both ends included, with the path's derivatives there, evaluated once for all
-/// the refinement rounds (the check happens at fixed s, so only the law changes).
-pub(crate) struct StageSamples {
-    per_stage: usize,
-    s: Vec<f64>,
-    /// The path's derivatives at each instant, `joints` per instant, when cached.
-    states: Option<Vec<State>>,
-    /// Each speed limit's |dp/ds| at each instant, when cached.
-    rates: Vec<f64>,
-}
-
-impl StageSamples {
-    /// `per_stage` (at least 2) instants per stage of `grid`.
-    pub fn new<P: Profile>(
-        path: &Trajectory<P>,
-        grid: &GridPath,
-        limits: &Checked<'_>,
-        per_stage: usize,
-    ) -> Result<Self, TimingError> {
-        let per_stage = per_stage.max(2);
-        let stages = grid.s.len() - 1;
-        let mut s = Vec::with_capacity(stages * per_stage);
-        for w in grid.s.windows(2) {
-            for k in 0..per_stage {
-                s.push(if k + 1 == per_stage {
-                    w[1]
-                } else {
-                    w[0] + (w[1] - w[0]) * k as f64 / (per_stage - 1) as f64
-                });
-            }
-        }
-        let joints = grid.joints;
-        let (states, rates) = if s.len() * (joints + limits.speeds.len()) <= MAX_CACHED {
-            let mut states = vec![State::default(); s.len() * joints];
-            let mut rates = Vec::with_capacity(s.len() * limits.speeds.len());
-            let mut buffer = Vec::new();
-            for (at, (slot, &si)) in states.chunks_mut(joints).zip(&s).enumerate() {
-                // A stage's ends are grid points, whose derivatives the grid holds.
-                let (stage, k) = (at / per_stage, at % per_stage);
-                let end = match k {
-                    0 => Some(stage),
-                    _ if k + 1 == per_stage => Some(stage + 1),
-                    _ => None,
-                };
-                match end {
-                    Some(i) => {
-                        for (j, q) in slot.iter_mut().enumerate() {
-                            *q = State {
-                                position: 0.0,
-                                velocity: grid.d1(i)[j],
-                                acceleration: grid.d2(i)[j],
-                                jerk: grid.d3(i)[j],
-                            };
-                        }
-                        rates.extend_from_slice(grid.speed_rates(i));
-                    }
-                    None => {
-                        grid.derivatives(path, si, slot)?;
-                        speed_rates(grid, limits, si, &mut buffer);
-                        rates.extend_from_slice(&buffer);
-                    }
-                }
-            }
-            (Some(states), rates)
-        } else {
-            (None, Vec::new())
-        };
-        Ok(Self {
-            per_stage,
-            s,
-            states,
-            rates,
-        })
-    }
-}
-
-/// The worst excess on each stage of the grid law at its [`StageSamples`] (both ends with
-/// the stage's own acceleration: on stage i, x(s) = xᵢ + 2uᵢ(s − sᵢ) exactly), and each
-/// joint's peak |jerk| inside the stages there (into `jerk`).
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn check_stages<P: Profile>(
-    path: &Trajectory<P>,
-    grid: &GridPath,
-    law: &TimeLaw,
-    limits: &Checked<'_>,
-    samples: &StageSamples,
-    states: &mut [State],
-    jerk: &mut [f64],
-) -> Result<Vec<Worst>, TimingError> {
-    jerk.fill(0.0);
-    let stages = grid.s.len() - 1;
-    let (t, sd, u) = (
-        law.grid_times(),
-        law.grid_speeds(),
-        law.stage_accelerations(),
-    );
-    let joints = grid.joints;
-    let speeds = limits.speeds.len();
-    let mut out = Vec::with_capacity(stages);
-    let mut rates = Vec::with_capacity(speeds);
-    for i in 0..stages {
-        let mut worst = Worst::NONE;
-        let x0 = sd[i] * sd[i];
-        for k in 0..samples.per_stage {
-            let at = i * samples.per_stage + k;
-            let s = samples.s[at];
-            let speed = (x0 + 2.0 * u[i] * (s - grid.s[i])).max(0.0).sqrt();
-            let mean = sd[i] + speed;
-            let time = t[i]
-                + if mean > 0.0 {
-                    2.0 * (s - grid.s[i]) / mean
-                } else {
-                    0.0
-                };
-            let motion = [s, speed, u[i]];
-            let here: &[State] = match &samples.states {
-                Some(cached) => {
-                    let here = &cached[at * joints..(at + 1) * joints];
-                    rates_from(
-                        here,
-                        &samples.rates[at * speeds..(at + 1) * speeds],
-                        limits,
-                        motion,
-                        time,
-                        &mut worst,
-                    );
-                    here
-                }
-                None => {
-                    rates_at(
-                        path, grid, limits, motion, time, states, &mut rates, &mut worst,
-                    )?;
-                    states
-                }
-            };
-            for (peak, q) in jerk.iter_mut().zip(here) {
-                let j = q.jerk * speed * speed * speed + 3.0 * q.acceleration * speed * u[i];
-                *peak = peak.max(j.abs());
-            }
-        }
-        out.push(worst);
-    }
-    Ok(out)
 }
 
 /// The worst excess and each joint's peak |jerk| of `law` at `count` evenly spaced instants.
@@ -346,7 +196,7 @@ pub(crate) fn grid_jerk(
     for i in 0..u.len() {
         if at_grid {
             for k in [i, i + 1] {
-                for (peak, (&d2, &d3)) in inside.iter_mut().zip(grid.d2(k).iter().zip(grid.d3(k))) {
+                for (peak, (d2, d3)) in inside.iter_mut().zip(grid.d2(k).zip(grid.d3(k))) {
                     let v = sd[k];
                     let j = d3 * v * v * v + 3.0 * d2 * v * u[i];
                     *peak = peak.max(j.abs());
@@ -355,7 +205,7 @@ pub(crate) fn grid_jerk(
         }
         if i > 0 {
             let jump = (u[i] - u[i - 1]).abs();
-            for (step, &d1) in steps.iter_mut().zip(grid.d1(i)) {
+            for (step, d1) in steps.iter_mut().zip(grid.d1(i)) {
                 *step = step.max(d1.abs() * jump);
             }
         }

@@ -43,6 +43,7 @@
 
 mod bound;
 mod check;
+mod columns;
 mod error;
 mod law;
 mod options;
@@ -51,6 +52,7 @@ mod reachability;
 mod retimed;
 mod scaling;
 mod stage;
+mod stages;
 
 pub use bound::Bound;
 pub use check::Excess;

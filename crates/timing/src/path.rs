@@ -3,6 +3,7 @@
 
 use knotpath_profiles::{Profile, State, Trajectory};
 
+use crate::columns::{Columns, finite_at, sample};
 use crate::error::TimingError;
 use crate::options::SpeedLimit;
 
@@ -36,12 +37,8 @@ pub(crate) struct GridPath {
     pub span: f64,
     /// The grid s₀ … s_N.
     pub s: Vec<f64>,
-    /// q′ⱼ(sᵢ) at `i * joints + j`.
-    pub d1: Vec<f64>,
-    /// q″ⱼ(sᵢ) at `i * joints + j`.
-    pub d2: Vec<f64>,
-    /// q‴ⱼ(sᵢ) at `i * joints + j`.
-    pub d3: Vec<f64>,
+    /// q′ⱼ, q″ⱼ and q‴ⱼ at the grid points, joint by joint.
+    pub columns: Columns,
     /// |dp/ds| of speed limit k at sᵢ, at `i * speeds + k`.
     pub speed_rates: Vec<f64>,
     /// Speed limits.
@@ -75,29 +72,20 @@ impl GridPath {
         }
         s.sort_by(f64::total_cmp);
         s.dedup_by(|b, a| *b - *a < gap);
-        let mut d1 = Vec::with_capacity(points * joints);
-        let mut d2 = Vec::with_capacity(points * joints);
-        let mut d3 = Vec::with_capacity(points * joints);
+        let points = s.len();
+        let mut columns = Columns::zeros(points, joints);
+        let non_finite = sample(path, (start, span), &s, |joint, column| {
+            columns.store(joint, 0, column);
+        });
         let mut speed_rates = Vec::with_capacity(points * speed_limits.len());
-        let mut states = vec![State::default(); joints];
-        let this = Self {
-            joints,
-            start,
-            span,
-            s: Vec::new(),
-            d1: Vec::new(),
-            d2: Vec::new(),
-            d3: Vec::new(),
-            speed_rates: Vec::new(),
-            speeds: speed_limits.len(),
-        };
-        for &si in &s {
-            let tau = this.time_at(si);
-            this.derivatives(path, si, &mut states)?;
-            for st in &states {
-                d1.push(st.velocity);
-                d2.push(st.acceleration);
-                d3.push(st.jerk);
+        for (k, &si) in s.iter().enumerate() {
+            let tau = time_at(start, span, si);
+            if let Some((_, joint)) = non_finite.filter(|&(at, _)| at == k) {
+                return Err(TimingError::NonFinitePath {
+                    joint,
+                    s: si,
+                    time: tau,
+                });
             }
             for limit in speed_limits {
                 let rate = (limit.rate)(tau);
@@ -111,14 +99,15 @@ impl GridPath {
             }
         }
         let grid = Self {
+            joints,
+            start,
+            span,
             s,
-            d1,
-            d2,
-            d3,
+            columns,
             speed_rates,
-            ..this
+            speeds: speed_limits.len(),
         };
-        grid.check_no_rest(path, &mut states)?;
+        grid.check_no_rest(path, &mut vec![State::default(); joints])?;
         Ok(grid)
     }
 
@@ -138,7 +127,7 @@ impl GridPath {
         let tau = self.time_at(s);
         let (l1, l2) = (self.span, self.span * self.span);
         let l3 = l2 * self.span;
-        for (joint, (slot, profile)) in out.iter_mut().zip(path.iter()).enumerate() {
+        for (slot, profile) in out.iter_mut().zip(path.iter()) {
             let st = profile.state(tau);
             *slot = State {
                 position: st.position,
@@ -146,37 +135,26 @@ impl GridPath {
                 acceleration: st.acceleration * l2,
                 jerk: st.jerk * l3,
             };
-            if !(slot.position.is_finite()
-                && slot.velocity.is_finite()
-                && slot.acceleration.is_finite()
-                && slot.jerk.is_finite())
-            {
-                return Err(TimingError::NonFinitePath {
-                    joint,
-                    s,
-                    time: tau,
-                });
-            }
         }
-        Ok(())
+        finite_at(out, s, tau)
     }
 
-    /// q′ⱼ at grid point i.
+    /// q′ⱼ at grid point i, in joint order.
     #[inline]
-    pub fn d1(&self, i: usize) -> &[f64] {
-        &self.d1[i * self.joints..(i + 1) * self.joints]
+    pub fn d1(&self, i: usize) -> impl Iterator<Item = f64> + Clone + '_ {
+        self.columns.d1[i..].iter().step_by(self.s.len()).copied()
     }
 
-    /// q″ⱼ at grid point i.
+    /// q″ⱼ at grid point i, in joint order.
     #[inline]
-    pub fn d2(&self, i: usize) -> &[f64] {
-        &self.d2[i * self.joints..(i + 1) * self.joints]
+    pub fn d2(&self, i: usize) -> impl Iterator<Item = f64> + Clone + '_ {
+        self.columns.d2[i..].iter().step_by(self.s.len()).copied()
     }
 
-    /// q‴ⱼ at grid point i.
+    /// q‴ⱼ at grid point i, in joint order.
     #[inline]
-    pub fn d3(&self, i: usize) -> &[f64] {
-        &self.d3[i * self.joints..(i + 1) * self.joints]
+    pub fn d3(&self, i: usize) -> impl Iterator<Item = f64> + Clone + '_ {
+        self.columns.d3[i..].iter().step_by(self.s.len()).copied()
     }
 
     /// Speed-limit rates |dp/ds| at grid point i.
@@ -193,10 +171,10 @@ impl GridPath {
         path: &Trajectory<P>,
         states: &mut [State],
     ) -> Result<(), TimingError> {
-        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let peak = (0..self.s.len())
-            .map(|i| norm(self.d1(i)))
-            .fold(0.0, f64::max);
+        let norms: Vec<f64> = (0..self.s.len())
+            .map(|i| self.d1(i).map(|x| x * x).sum::<f64>().sqrt())
+            .collect();
+        let peak = norms.iter().copied().fold(0.0, f64::max);
         if peak == 0.0 {
             // Nothing moves: a path of one point, which no time law turns into a motion.
             return Err(TimingError::PathRests {
@@ -210,26 +188,25 @@ impl GridPath {
         for i in 0..stages {
             let delta = self.s[i + 1] - self.s[i];
             let (v, a) = (self.d1(i), self.d2(i));
-            let aa: f64 = a.iter().map(|x| x * x).sum();
-            let va: f64 = v.iter().zip(a).map(|(x, y)| x * y).sum();
+            let aa: f64 = a.clone().map(|x| x * x).sum();
+            let va: f64 = v.clone().zip(a.clone()).map(|(x, y)| x * y).sum();
             let shift = if aa > 0.0 {
                 (-va / aa).clamp(0.0, delta)
             } else {
                 0.0
             };
             let model = v
-                .iter()
                 .zip(a)
                 .map(|(x, y)| (x + y * shift).powi(2))
                 .sum::<f64>()
                 .sqrt();
-            let ends = norm(v).min(norm(self.d1(i + 1)));
+            let ends = norms[i].min(norms[i + 1]);
             if model > 0.1 * peak && ends > 0.1 * peak {
                 continue;
             }
             // Newton on g(s) = ‖q′(s)‖² inside the stage.
             let mut s = if ends < model {
-                if norm(v) < norm(self.d1(i + 1)) {
+                if norms[i] < norms[i + 1] {
                     self.s[i]
                 } else {
                     self.s[i + 1]

@@ -11,7 +11,7 @@ use crate::bound::Bound;
 use crate::error::TimingError;
 use crate::options::Discretization;
 use crate::path::GridPath;
-use crate::stage::{Stage, Tag};
+use crate::stage::{Band, Stage, Tag, bound_x};
 
 /// Per joint velocity and acceleration limits and the extra speed limits, with the scale
 /// κᵢ ≤ 1 that the refinement applies at each grid point.
@@ -36,7 +36,9 @@ pub(crate) struct GridLaw {
 fn speed_bound(path: &GridPath, limits: &Limits<'_>, i: usize) -> (f64, Tag) {
     let kappa = limits.scale[i];
     let mut best = (f64::INFINITY, Tag::Next);
-    for (joint, (&d1, &v)) in path.d1(i).iter().zip(limits.velocity).enumerate() {
+    let points = path.s.len();
+    for (joint, &v) in limits.velocity.iter().enumerate() {
+        let d1 = path.columns.d1[joint * points + i];
         if d1 != 0.0 {
             let x = (kappa * v / d1).powi(2);
             if x < best.0 {
@@ -55,45 +57,80 @@ fn speed_bound(path: &GridPath, limits: &Limits<'_>, i: usize) -> (f64, Tag) {
     best
 }
 
-/// Fills `stage` with stage i's limits (not the next set).
-fn limits_of_stage(
-    stage: &mut Stage,
-    path: &GridPath,
-    limits: &Limits<'_>,
-    discretization: Discretization,
-    i: usize,
-    delta: f64,
-) {
-    let (x_max, tag) = speed_bound(path, limits, i);
-    stage.reset(x_max, tag);
-    let kappa = limits.scale[i];
-    for (joint, ((&a, &b), &lim)) in path
-        .d1(i)
-        .iter()
-        .zip(path.d2(i))
-        .zip(limits.acceleration)
-        .enumerate()
-    {
-        let lim = kappa * lim;
-        stage.add(a, b, -lim, lim, Tag::Limit(Bound::Acceleration { joint }));
+/// Every stage's limit bands (each joint's acceleration at sᵢ and, with interpolation, at
+/// sᵢ₊₁ with x + 2Δu), made once for both passes, and the bounds on x alone.
+struct StageLimits {
+    /// Bands per stage.
+    per_stage: usize,
+    bands: Vec<Band>,
+    /// What each band of a stage stands for.
+    tags: Vec<Tag>,
+    /// Per stage, the least and the largest x and what sets them.
+    x_lo: Vec<(f64, Tag)>,
+    x_hi: Vec<(f64, Tag)>,
+}
+
+impl StageLimits {
+    fn new(path: &GridPath, limits: &Limits<'_>, discretization: Discretization) -> Self {
+        let stages = path.s.len() - 1;
+        let ends = match discretization {
+            Discretization::Interpolation => 2,
+            Discretization::Collocation => 1,
+        };
+        let per_stage = ends * path.joints;
+        let tags: Vec<Tag> = (0..per_stage)
+            .map(|k| {
+                Tag::Limit(Bound::Acceleration {
+                    joint: k % path.joints,
+                })
+            })
+            .collect();
+        let points = path.s.len();
+        let mut bands = Vec::with_capacity(stages * per_stage);
+        let mut x_lo = Vec::with_capacity(stages);
+        let mut x_hi = Vec::with_capacity(stages);
+        for i in 0..stages {
+            let delta = path.s[i + 1] - path.s[i];
+            let mut lo = (0.0, Tag::Next);
+            let mut hi = speed_bound(path, limits, i);
+            for end in 0..ends {
+                let kappa = limits.scale[i + end];
+                for (joint, &lim) in limits.acceleration.iter().enumerate() {
+                    let at = joint * points + i + end;
+                    let (a, b) = (path.columns.d1[at], path.columns.d2[at]);
+                    let lim = kappa * lim;
+                    // At sᵢ₊₁ the squared speed is x + 2Δu: α = q′ + 2Δq″ there.
+                    let alpha = if end == 0 { a } else { a + 2.0 * delta * b };
+                    bands.push(if alpha == 0.0 {
+                        let tag = Tag::Limit(Bound::Acceleration { joint });
+                        bound_x(b, -lim, lim, tag, &mut lo, &mut hi);
+                        Band::NONE
+                    } else {
+                        Band::symmetric(alpha, b, lim)
+                    });
+                }
+            }
+            x_lo.push(lo);
+            x_hi.push(hi);
+        }
+        Self {
+            per_stage,
+            bands,
+            tags,
+            x_lo,
+            x_hi,
+        }
     }
-    if discretization == Discretization::Interpolation {
-        let kappa = limits.scale[i + 1];
-        for (joint, ((&a, &b), &lim)) in path
-            .d1(i + 1)
-            .iter()
-            .zip(path.d2(i + 1))
-            .zip(limits.acceleration)
-            .enumerate()
-        {
-            let lim = kappa * lim;
-            stage.add(
-                a + 2.0 * delta * b,
-                b,
-                -lim,
-                lim,
-                Tag::Limit(Bound::Acceleration { joint }),
-            );
+
+    /// Stage i with the next set [lo, hi] at sᵢ₊₁, Δ = sᵢ₊₁ − sᵢ.
+    #[inline]
+    fn stage(&self, i: usize, delta: f64, lo: f64, hi: f64) -> Stage<'_> {
+        Stage {
+            limits: &self.bands[i * self.per_stage..(i + 1) * self.per_stage],
+            tags: &self.tags,
+            next: Band::new(2.0 * delta, 1.0, lo, hi),
+            x_lo: self.x_lo[i],
+            x_hi: self.x_hi[i],
         }
     }
 }
@@ -122,11 +159,10 @@ pub(crate) fn solve(
     }
     lo[stages] = x_end;
     hi[stages] = x_end;
-    let mut stage = Stage::default();
+    let bands = StageLimits::new(path, limits, discretization);
     for i in (0..stages).rev() {
         let delta = path.s[i + 1] - path.s[i];
-        limits_of_stage(&mut stage, path, limits, discretization, i, delta);
-        stage.add(2.0 * delta, 1.0, lo[i + 1], hi[i + 1], Tag::Next);
+        let stage = bands.stage(i, delta, lo[i + 1], hi[i + 1]);
         let set = stage.feasible_x().map_err(|tag| TimingError::Infeasible {
             s: path.s[i],
             time: path.time_at(path.s[i]),
@@ -150,8 +186,7 @@ pub(crate) fn solve(
     x[0] = x_start.clamp(lo[0], hi[0]);
     for i in 0..stages {
         let delta = path.s[i + 1] - path.s[i];
-        limits_of_stage(&mut stage, path, limits, discretization, i, delta);
-        stage.add(2.0 * delta, 1.0, lo[i + 1], hi[i + 1], Tag::Next);
+        let stage = bands.stage(i, delta, lo[i + 1], hi[i + 1]);
         let (u_hi, tag) = stage.largest_u(x[i]);
         let next = (x[i] + 2.0 * delta * u_hi).clamp(lo[i + 1], hi[i + 1]);
         x[i + 1] = next;

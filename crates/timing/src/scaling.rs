@@ -5,13 +5,14 @@ use std::sync::Arc;
 use knotpath_profiles::{Limits, Profile, State, Trajectory};
 
 use crate::bound::Bound;
-use crate::check::{Checked, Excess, StageSamples, Worst, check_stages, check_times, grid_jerk};
+use crate::check::{Checked, Excess, check_times, grid_jerk};
 use crate::error::{TimingError, non_negative, other_path, positive};
 use crate::law::{Smoothing, TimeLaw};
 use crate::options::{MAX_GRID_POINTS, SpeedLimit, TimingOptions};
 use crate::path::GridPath;
 use crate::reachability::{self, GridLaw};
 use crate::retimed::{Retimed, path_time};
+use crate::stages::{StageSamples, check_stages};
 
 /// The most instants per stage the check may ask for.
 pub const MAX_CHECK_SAMPLES: usize = 1000;
@@ -308,6 +309,7 @@ fn refined<P: Profile>(
     let points = grid.s.len();
     let mut scale = vec![1.0; points];
     let mut factor = vec![1.0_f64; points];
+    let mut ratios = Vec::with_capacity(points);
     let samples = if options.check_samples == 0 {
         None
     } else {
@@ -339,15 +341,17 @@ fn refined<P: Profile>(
                 rounds,
             });
         };
-        let stages = check_stages(path, grid, &law, checked, samples, states, peak)?;
-        let worst = stages
-            .iter()
-            .map(Worst::overall)
-            .fold(None, |w: Option<Excess>, e| match w {
-                Some(w) if w.ratio >= e.ratio => Some(w),
-                _ => Some(e),
-            });
-        if !stages.iter().any(|w| w.overall().ratio > limit) {
+        let worst = check_stages(
+            path,
+            grid,
+            &law,
+            checked,
+            samples,
+            states,
+            peak,
+            &mut ratios,
+        )?;
+        if !ratios.iter().any(|&r| r > limit) {
             return Ok(Refined {
                 grid_law,
                 law,
@@ -371,8 +375,7 @@ fn refined<P: Profile>(
             });
         }
         factor.fill(1.0);
-        for (i, w) in stages.iter().enumerate() {
-            let ratio = w.overall().ratio;
+        for (i, &ratio) in ratios.iter().enumerate() {
             if ratio > limit {
                 factor[i] = factor[i].max(ratio);
                 factor[i + 1] = factor[i + 1].max(ratio);

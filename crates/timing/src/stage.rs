@@ -8,6 +8,10 @@
 //! (p, q): an intersection of half-lines, so the feasible speeds are an interval, found
 //! exactly in O(pairs) without a general LP solver. At a given x, the feasible u are
 //! [max ℓₚ(x), min r_q(x)].
+//!
+//! Every constraint here is a band, lo ≤ α·u + β·x ≤ hi: its two lines share the slope
+//! −β/α ([`Band`]). A stage's limit bands do not depend on the next set, so the solver makes
+//! them once for both passes ([`Band::symmetric`]); the next set's band closes the stage.
 
 use crate::bound::Bound;
 
@@ -21,27 +25,95 @@ pub(crate) enum Tag {
     Next,
 }
 
-/// u ≥ c + d·x (a lower line) or u ≤ c + d·x (an upper line).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Line {
-    pub c: f64,
-    pub d: f64,
-    pub tag: Tag,
+/// The two lines of a constraint lo ≤ α·u + β·x ≤ hi with α ≠ 0: u ≥ `lower` + `slope`·x and
+/// u ≤ `upper` + `slope`·x. A constraint with α = 0 bounds x alone and is [`Band::NONE`]
+/// here, its bound on x kept apart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Band {
+    pub lower: f64,
+    pub upper: f64,
+    pub slope: f64,
 }
 
-impl Line {
+impl Band {
+    /// No constraint on u (its slope NaN): never an active line, nor counted as one.
+    pub const NONE: Self = Self {
+        lower: f64::NEG_INFINITY,
+        upper: f64::INFINITY,
+        slope: f64::NAN,
+    };
+
+    /// lo ≤ α·u + β·x ≤ hi, α ≠ 0.
     #[inline]
-    fn at(&self, x: f64) -> f64 {
-        self.c + self.d * x
+    pub fn new(alpha: f64, beta: f64, lo: f64, hi: f64) -> Self {
+        let (below, above) = if alpha > 0.0 { (lo, hi) } else { (hi, lo) };
+        Self {
+            lower: below / alpha,
+            upper: above / alpha,
+            slope: -beta / alpha,
+        }
+    }
+
+    /// −lim ≤ α·u + β·x ≤ lim, α ≠ 0: [`Band::new`] with one division fewer (the offsets
+    /// are ∓lim/|α| exactly, division being symmetric in sign).
+    #[inline]
+    pub fn symmetric(alpha: f64, beta: f64, lim: f64) -> Self {
+        let w = lim / alpha.abs();
+        Self {
+            lower: -w,
+            upper: w,
+            slope: -beta / alpha,
+        }
+    }
+
+    /// Whether it bounds u.
+    #[inline]
+    fn is_line(&self) -> bool {
+        !self.slope.is_nan()
     }
 }
 
-/// The constraints of one stage, as lines in u over x and bounds on x alone. The buffers are
-/// reused from stage to stage.
-#[derive(Debug, Default)]
-pub(crate) struct Stage {
-    pub lower: Vec<Line>,
-    pub upper: Vec<Line>,
+/// The least and largest x that −lim ≤ β·x ≤ lim allows alone (lo ≤ 0 ≤ hi), as updates of
+/// `x_lo` and `x_hi`: a bound replaces one it tightens.
+pub(crate) fn bound_x(
+    beta: f64,
+    lo: f64,
+    hi: f64,
+    tag: Tag,
+    x_lo: &mut (f64, Tag),
+    x_hi: &mut (f64, Tag),
+) {
+    let (above, below) = if beta > 0.0 {
+        (hi / beta, lo / beta)
+    } else if beta < 0.0 {
+        (lo / beta, hi / beta)
+    } else {
+        return;
+    };
+    if above < x_hi.0 {
+        *x_hi = (above, tag);
+    }
+    if below > x_lo.0 {
+        *x_lo = (below, tag);
+    }
+}
+
+/// One line of a stage, resolved: u ≥ c + d·x or u ≤ c + d·x, and what it stands for.
+#[derive(Debug, Clone, Copy)]
+struct Line {
+    c: f64,
+    d: f64,
+    tag: Tag,
+}
+
+/// The constraints of one stage: its limit bands (`limits[k]` standing for `tags[k]`), the
+/// next set's band and the bounds on x alone.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Stage<'a> {
+    pub limits: &'a [Band],
+    pub tags: &'a [Tag],
+    /// x + 2Δu inside the next set.
+    pub next: Band,
     /// The least x and what sets it.
     pub x_lo: (f64, Tag),
     /// The largest x and what sets it.
@@ -59,55 +131,7 @@ pub(crate) struct Interval {
 /// Relative width within which an empty interval counts as one point (rounding).
 const COLLAPSE: f64 = 1e-9;
 
-impl Stage {
-    /// Starts a stage whose x lies in [0, `x_max`].
-    pub fn reset(&mut self, x_max: f64, x_max_tag: Tag) {
-        self.lower.clear();
-        self.upper.clear();
-        self.x_lo = (0.0, Tag::Next);
-        self.x_hi = (x_max, x_max_tag);
-    }
-
-    /// Adds lo ≤ α·u + β·x ≤ hi.
-    #[inline]
-    pub fn add(&mut self, alpha: f64, beta: f64, lo: f64, hi: f64, tag: Tag) {
-        if alpha == 0.0 {
-            // lo ≤ β·x ≤ hi bounds x alone (lo ≤ 0 ≤ hi holds for every limit here).
-            if beta > 0.0 {
-                self.bound_x_above(hi / beta, tag);
-                self.bound_x_below(lo / beta, tag);
-            } else if beta < 0.0 {
-                self.bound_x_above(lo / beta, tag);
-                self.bound_x_below(hi / beta, tag);
-            }
-            return;
-        }
-        let d = -beta / alpha;
-        let (below, above) = if alpha > 0.0 { (lo, hi) } else { (hi, lo) };
-        self.lower.push(Line {
-            c: below / alpha,
-            d,
-            tag,
-        });
-        self.upper.push(Line {
-            c: above / alpha,
-            d,
-            tag,
-        });
-    }
-
-    fn bound_x_above(&mut self, x: f64, tag: Tag) {
-        if x < self.x_hi.0 {
-            self.x_hi = (x, tag);
-        }
-    }
-
-    fn bound_x_below(&mut self, x: f64, tag: Tag) {
-        if x > self.x_lo.0 {
-            self.x_lo = (x, tag);
-        }
-    }
-
+impl Stage<'_> {
     /// The interval of x for which some u meets every constraint; `Err` with the tag that
     /// closed it when there is none.
     ///
@@ -125,8 +149,10 @@ impl Stage {
                 return Err(lo_tag);
             }
         }
-        let (hi, hi_tag) = self.walk(x_hi, hi_tag, true)?;
-        let (lo, _) = self.walk(x_lo.min(hi), lo_tag, false)?;
+        // Each step changes the active pair; there are at most as many as lines.
+        let lines = self.limits.iter().filter(|b| b.is_line()).count() + 1;
+        let (hi, hi_tag) = self.walk(x_hi, hi_tag, true, 2 * lines + 2)?;
+        let (lo, _) = self.walk(x_lo.min(hi), lo_tag, false, 2 * lines + 2)?;
         Ok(Interval {
             lo: lo.min(hi).max(0.0),
             hi: hi.max(0.0),
@@ -134,34 +160,59 @@ impl Stage {
         })
     }
 
-    /// The active lower and upper lines at x and g(x).
+    /// Band k in order, the next set's last, and what it stands for.
     #[inline]
-    fn active(&self, x: f64) -> (Option<&Line>, Option<&Line>, f64) {
-        let (mut lower, mut lo) = (None, f64::NEG_INFINITY);
-        for p in &self.lower {
-            let v = p.at(x);
+    fn band(&self, k: usize) -> (&Band, Tag) {
+        match self.limits.get(k) {
+            Some(band) => (band, self.tags[k]),
+            None => (&self.next, Tag::Next),
+        }
+    }
+
+    /// The active lower and upper lines at x (the first of equals) and g(x); `None` when no
+    /// line is active (x not finite).
+    #[inline]
+    fn active(&self, x: f64) -> Option<(Line, Line, f64)> {
+        let (mut lower, mut lo) = (usize::MAX, f64::NEG_INFINITY);
+        let (mut upper, mut hi) = (usize::MAX, f64::INFINITY);
+        let mut keep = |k: usize, band: &Band| {
+            let dx = band.slope * x;
+            let (v, w) = (band.lower + dx, band.upper + dx);
             if v > lo {
-                lo = v;
-                lower = Some(p);
+                (lo, lower) = (v, k);
             }
-        }
-        let (mut upper, mut hi) = (None, f64::INFINITY);
-        for q in &self.upper {
-            let v = q.at(x);
-            if v < hi {
-                hi = v;
-                upper = Some(q);
+            if w < hi {
+                (hi, upper) = (w, k);
             }
+        };
+        for (k, band) in self.limits.iter().enumerate() {
+            keep(k, band);
         }
-        (lower, upper, lo - hi)
+        keep(self.limits.len(), &self.next);
+        if lower == usize::MAX || upper == usize::MAX {
+            return None;
+        }
+        let ((p, p_tag), (q, q_tag)) = (self.band(lower), self.band(upper));
+        Some((
+            Line {
+                c: p.lower,
+                d: p.slope,
+                tag: p_tag,
+            },
+            Line {
+                c: q.upper,
+                d: q.slope,
+                tag: q_tag,
+            },
+            lo - hi,
+        ))
     }
 
     /// From `x` (the range's top when `down`, its bottom otherwise) to the nearest x where
-    /// g ≤ 0, and what bounds it there.
-    fn walk(&self, mut x: f64, mut tag: Tag, down: bool) -> Result<(f64, Tag), Tag> {
-        // Each step changes the active pair; there are at most as many as lines.
-        for _ in 0..=self.lower.len() + self.upper.len() + 2 {
-            let (Some(p), Some(q), g) = self.active(x) else {
+    /// g ≤ 0 in at most `steps` steps, and what bounds it there.
+    fn walk(&self, mut x: f64, mut tag: Tag, down: bool, steps: usize) -> Result<(f64, Tag), Tag> {
+        for _ in 0..=steps {
+            let Some((p, q, g)) = self.active(x) else {
                 return Ok((x, tag));
             };
             let scale =
@@ -197,25 +248,37 @@ impl Stage {
     /// instead: an acceleration limit as high, or the lower bound when the interval of u is
     /// one point (braking into the end at the acceleration limit is that limit's doing).
     pub fn largest_u(&self, x: f64) -> (f64, Tag) {
-        let mut hi = f64::INFINITY;
-        let mut hi_tag = Tag::Next;
-        for q in &self.upper {
-            let u = q.at(x);
+        let (mut hi, mut upper) = (f64::INFINITY, usize::MAX);
+        let mut keep = |k: usize, band: &Band| {
+            let u = band.upper + band.slope * x;
             if u < hi {
-                hi = u;
-                hi_tag = q.tag;
+                (hi, upper) = (u, k);
             }
+        };
+        for (k, band) in self.limits.iter().enumerate() {
+            keep(k, band);
         }
+        keep(self.limits.len(), &self.next);
+        let hi_tag = if upper == usize::MAX {
+            Tag::Next
+        } else {
+            self.band(upper).1
+        };
         if hi_tag != Tag::Next {
             return (hi, hi_tag);
         }
         let near = COLLAPSE * hi.abs().max(f64::MIN_POSITIVE);
-        let tight = |l: &&Line, value: f64| l.tag != Tag::Next && (value - hi).abs() <= near;
-        if let Some(q) = self.upper.iter().find(|q| tight(q, q.at(x))) {
-            return (hi, q.tag);
-        }
-        if let Some(p) = self.lower.iter().find(|p| tight(p, p.at(x))) {
-            return (hi, p.tag);
+        let tight = |side: fn(&Band) -> f64| {
+            self.limits
+                .iter()
+                .zip(self.tags)
+                .find(|(band, tag)| {
+                    **tag != Tag::Next && (side(band) + band.slope * x - hi).abs() <= near
+                })
+                .map(|(_, &tag)| tag)
+        };
+        if let Some(tag) = tight(|b| b.upper).or_else(|| tight(|b| b.lower)) {
+            return (hi, tag);
         }
         (hi, hi_tag)
     }
@@ -223,9 +286,10 @@ impl Stage {
     /// The least u at `x`.
     #[cfg(test)]
     pub fn least_u(&self, x: f64) -> f64 {
-        self.lower
+        self.limits
             .iter()
-            .map(|p| p.at(x))
+            .chain(std::slice::from_ref(&self.next))
+            .map(|b| b.lower + b.slope * x)
             .fold(f64::NEG_INFINITY, f64::max)
     }
 }
@@ -243,7 +307,7 @@ mod tests {
     use super::*;
 
     /// Brute force: the feasible x on a fine grid, each by the u-interval test.
-    fn brute(stage: &Stage) -> Option<(f64, f64)> {
+    fn brute(stage: &Stage<'_>) -> Option<(f64, f64)> {
         let (x0, x1) = (stage.x_lo.0.max(0.0), stage.x_hi.0);
         let mut found: Option<(f64, f64)> = None;
         let steps = 200_000;
@@ -257,16 +321,23 @@ mod tests {
         found
     }
 
+    const ACC0: Tag = Tag::Limit(Bound::Acceleration { joint: 0 });
+    const ACC1: Tag = Tag::Limit(Bound::Acceleration { joint: 1 });
+
     #[test]
     fn the_feasible_speeds_match_a_brute_force_search() {
         // Two joints' acceleration limits and a next-stage set, hand-made.
-        let mut stage = Stage::default();
-        stage.reset(4.0, Tag::Limit(Bound::Velocity { joint: 0 }));
-        let acc0 = Tag::Limit(Bound::Acceleration { joint: 0 });
-        let acc1 = Tag::Limit(Bound::Acceleration { joint: 1 });
-        stage.add(0.8, 1.5, -2.0, 2.0, acc0);
-        stage.add(-0.3, -0.7, -1.0, 1.0, acc1);
-        stage.add(0.02, 1.0, 0.5, 1.2, Tag::Next);
+        let limits = [
+            Band::symmetric(0.8, 1.5, 2.0),
+            Band::symmetric(-0.3, -0.7, 1.0),
+        ];
+        let stage = Stage {
+            limits: &limits,
+            tags: &[ACC0, ACC1],
+            next: Band::new(0.02, 1.0, 0.5, 1.2),
+            x_lo: (0.0, Tag::Next),
+            x_hi: (4.0, Tag::Limit(Bound::Velocity { joint: 0 })),
+        };
         let exact = stage.feasible_x().unwrap();
         let (lo, hi) = brute(&stage).unwrap();
         let step = 4.0 / 200_000.0;
@@ -276,17 +347,29 @@ mod tests {
 
     #[test]
     fn crossing_limits_leave_no_speed() {
-        let mut stage = Stage::default();
-        stage.reset(10.0, Tag::Next);
-        let acc = Tag::Limit(Bound::Acceleration { joint: 0 });
-        stage.add(1.0, 1.0, -1.0, 1.0, acc);
+        let limits = [Band::symmetric(1.0, 1.0, 1.0)];
         // x + 2Δu must reach 5 with Δ = 0.01: u ≥ (5 − x)/0.02 while u ≤ 1 − x.
-        stage.add(0.02, 1.0, 5.0, 6.0, Tag::Next);
+        let stage = Stage {
+            limits: &limits,
+            tags: &[ACC0],
+            next: Band::new(0.02, 1.0, 5.0, 6.0),
+            x_lo: (0.0, Tag::Next),
+            x_hi: (10.0, Tag::Next),
+        };
         assert!(stage.feasible_x().is_ok());
-        let mut tight = Stage::default();
-        tight.reset(1.0, Tag::Next);
-        tight.add(1.0, 1.0, -1.0, 1.0, acc);
-        tight.add(0.02, 1.0, 5.0, 6.0, Tag::Next);
-        assert_eq!(tight.feasible_x().unwrap_err(), acc);
+        let tight = Stage {
+            x_hi: (1.0, Tag::Next),
+            ..stage
+        };
+        assert_eq!(tight.feasible_x().unwrap_err(), ACC0);
+    }
+
+    #[test]
+    fn a_band_is_its_constraint() {
+        // −2 ≤ −0.5u + 3x ≤ 2: u between (3x − 2)/0.5 and (3x + 2)/0.5.
+        let band = Band::symmetric(-0.5, 3.0, 2.0);
+        assert_eq!(band, Band::new(-0.5, 3.0, -2.0, 2.0));
+        assert_eq!((band.lower, band.upper, band.slope), (-4.0, 4.0, 6.0));
+        assert!(!Band::NONE.is_line());
     }
 }

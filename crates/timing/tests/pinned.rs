@@ -172,15 +172,23 @@ fn numbers(text: &str) -> Vec<f64> {
         .collect()
 }
 
-fn close(name: &str, key: &str, got: f64, want: f64, bound: f64) {
+/// Asserts |got − want| ≤ bound; returns the share of the bound used.
+fn close(name: &str, key: &str, got: f64, want: f64, bound: f64) -> f64 {
     assert!(
         (got - want).abs() <= bound,
         "{name}, {key}: {got:?} against the pinned {want:?} (off {:.3e}, bound {bound:.3e})",
         (got - want).abs()
     );
+    if got == want {
+        0.0
+    } else {
+        (got - want).abs() / bound
+    }
 }
 
-fn compare(name: &str, got: &str, want: &str) {
+/// Compares one case; returns the largest share of a bound used.
+fn compare(name: &str, got: &str, want: &str) -> f64 {
+    let mut used = 0.0_f64;
     for ((key, g), (wkey, w)) in lines(got).into_iter().zip(lines(want)) {
         assert_eq!(key, wkey, "{name}: the line order");
         match key {
@@ -192,25 +200,28 @@ fn compare(name: &str, got: &str, want: &str) {
                 assert_eq!(gs.len(), ws.len(), "{name}, {key}");
                 for (a, b) in gs.iter().zip(&ws) {
                     match (a.parse::<f64>(), b.parse::<f64>()) {
-                        (Ok(a), Ok(b)) => close(name, key, a, b, SCALAR * b.abs().max(1e-300)),
+                        (Ok(a), Ok(b)) => {
+                            used = used.max(close(name, key, a, b, SCALAR * b.abs().max(1e-300)));
+                        }
                         _ => assert_eq!(a, b, "{name}, {key}"),
                     }
                 }
             }
             "duration" | "optimal" => {
                 let (a, b) = (numbers(g)[0], numbers(w)[0]);
-                close(name, key, a, b, SCALAR * b.abs());
+                used = used.max(close(name, key, a, b, SCALAR * b.abs()));
             }
             _ => {
                 let (a, b) = (numbers(g), numbers(w));
                 assert_eq!(a.len(), b.len(), "{name}, {key}: the length");
                 let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
                 for (x, y) in a.iter().zip(&b) {
-                    close(name, key, *x, *y, VECTOR * scale);
+                    used = used.max(close(name, key, *x, *y, VECTOR * scale));
                 }
             }
         }
     }
+    used
 }
 
 #[test]
@@ -228,6 +239,7 @@ fn the_results_match_the_pinned_ones() {
     assert_eq!(got_cases.len(), want_cases.len(), "the cases");
     for (g, w) in got_cases.iter().zip(&want_cases) {
         let name = g.lines().next().unwrap_or_default();
-        compare(name, &format!("case {g}"), &format!("case {w}"));
+        let used = compare(name, &format!("case {g}"), &format!("case {w}"));
+        eprintln!("{name}: at most {used:.3e} of a bound off (0: identical)");
     }
 }
