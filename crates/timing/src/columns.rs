@@ -18,30 +18,6 @@ pub(crate) struct Columns {
 }
 
 impl Columns {
-    /// `len` instants of `joints` joints, all 0.
-    pub fn zeros(len: usize, joints: usize) -> Self {
-        Self {
-            len,
-            d1: vec![0.0; len * joints],
-            d2: vec![0.0; len * joints],
-            d3: vec![0.0; len * joints],
-        }
-    }
-
-    /// Joint j's q′, q″ and q‴ at instants `from`, `from + 1`, … from `states`.
-    #[inline]
-    pub fn store(&mut self, joint: usize, from: usize, states: &[State]) {
-        let at = joint * self.len + from;
-        let range = at..at + states.len();
-        let slots = self.d1[range.clone()]
-            .iter_mut()
-            .zip(&mut self.d2[range.clone()])
-            .zip(&mut self.d3[range]);
-        for (((d1, d2), d3), q) in slots.zip(states) {
-            (*d1, *d2, *d3) = (q.velocity, q.acceleration, q.jerk);
-        }
-    }
-
     /// Joint j's q′, q″ and q‴ at every instant.
     #[inline]
     pub fn joint(&self, joint: usize) -> [&[f64]; 3] {
@@ -67,44 +43,54 @@ impl Columns {
 }
 
 /// Samples every joint of `path` at each path parameter of `s`, one joint at a time (one
-/// [`Profile::sample_states`] call each), handing `store` the joint and its states there,
-/// derivatives with respect to s: (q, q′, q″, q‴) = (Q, L·Q̇, L²·Q̈, L³·Q⃛). Returns the first
-/// (instant, joint), in instant order, whose state is not finite.
+/// [`Profile::sample_states`] call each): the derivatives with respect to s,
+/// (q′, q″, q‴) = (L·Q̇, L²·Q̈, L³·Q⃛), and the first (instant, joint), in instant order,
+/// whose state (q = Q included) is not finite.
 pub(crate) fn sample<P: Profile>(
     path: &Trajectory<P>,
     (start, span): (f64, f64),
     s: &[f64],
-    mut store: impl FnMut(usize, &[State]),
-) -> Option<(usize, usize)> {
+) -> (Columns, Option<(usize, usize)>) {
     let taus: Vec<f64> = s.iter().map(|&s| time_at(start, span, s)).collect();
     let mut column = vec![State::default(); s.len()];
     let (l1, l2) = (span, span * span);
     let l3 = l2 * span;
+    let size = s.len() * path.len();
+    let mut columns = Columns {
+        len: s.len(),
+        d1: Vec::with_capacity(size),
+        d2: Vec::with_capacity(size),
+        d3: Vec::with_capacity(size),
+    };
     let mut non_finite: Option<(usize, usize)> = None;
     for (joint, profile) in path.iter().enumerate() {
         profile.sample_states(&taus, &mut column);
+        columns.d1.extend(column.iter().map(|q| q.velocity * l1));
+        columns
+            .d2
+            .extend(column.iter().map(|q| q.acceleration * l2));
+        columns.d3.extend(column.iter().map(|q| q.jerk * l3));
         // 0·x is ±0 for a finite x and NaN otherwise: sums of them, lane by lane, say whether
         // every value is finite.
+        let [d1, d2, d3] = columns.joint(joint);
         let mut finite = [0.0_f64; 4];
-        for q in &mut column {
-            (q.velocity, q.acceleration, q.jerk) =
-                (q.velocity * l1, q.acceleration * l2, q.jerk * l3);
-            let values = [q.position, q.velocity, q.acceleration, q.jerk];
-            for (lane, x) in finite.iter_mut().zip(values) {
+        for (((q, &v), &a), &j) in column.iter().zip(d1).zip(d2).zip(d3) {
+            for (lane, x) in finite.iter_mut().zip([q.position, v, a, j]) {
                 *lane += 0.0 * x;
             }
         }
         if finite != [0.0; 4] {
-            let first = column
-                .iter()
-                .position(|q| finite_at(std::slice::from_ref(q), 0.0, 0.0).is_err());
+            let state = |k: usize| State {
+                position: column[k].position,
+                ..columns.state(joint, k)
+            };
+            let first = (0..s.len()).find(|&k| finite_at(&[state(k)], 0.0, 0.0).is_err());
             if let Some(k) = first.filter(|&k| non_finite.is_none_or(|(at, _)| k < at)) {
                 non_finite = Some((k, joint));
             }
         }
-        store(joint, &column);
     }
-    non_finite
+    (columns, non_finite)
 }
 
 /// The error for the first joint of `states` (one instant's, at path parameter `s` and time

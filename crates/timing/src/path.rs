@@ -73,10 +73,7 @@ impl GridPath {
         s.sort_by(f64::total_cmp);
         s.dedup_by(|b, a| *b - *a < gap);
         let points = s.len();
-        let mut columns = Columns::zeros(points, joints);
-        let non_finite = sample(path, (start, span), &s, |joint, column| {
-            columns.store(joint, 0, column);
-        });
+        let (columns, non_finite) = sample(path, (start, span), &s);
         let mut speed_rates = Vec::with_capacity(points * speed_limits.len());
         for (k, &si) in s.iter().enumerate() {
             let tau = time_at(start, span, si);
@@ -142,19 +139,22 @@ impl GridPath {
     /// q′ⱼ at grid point i, in joint order.
     #[inline]
     pub fn d1(&self, i: usize) -> impl Iterator<Item = f64> + Clone + '_ {
-        self.columns.d1[i..].iter().step_by(self.s.len()).copied()
+        let points = self.s.len();
+        (0..self.joints).map(move |j| self.columns.d1[j * points + i])
     }
 
     /// q″ⱼ at grid point i, in joint order.
     #[inline]
     pub fn d2(&self, i: usize) -> impl Iterator<Item = f64> + Clone + '_ {
-        self.columns.d2[i..].iter().step_by(self.s.len()).copied()
+        let points = self.s.len();
+        (0..self.joints).map(move |j| self.columns.d2[j * points + i])
     }
 
     /// q‴ⱼ at grid point i, in joint order.
     #[inline]
     pub fn d3(&self, i: usize) -> impl Iterator<Item = f64> + Clone + '_ {
-        self.columns.d3[i..].iter().step_by(self.s.len()).copied()
+        let points = self.s.len();
+        (0..self.joints).map(move |j| self.columns.d3[j * points + i])
     }
 
     /// Speed-limit rates |dp/ds| at grid point i.

@@ -68,10 +68,7 @@ impl StageSamples {
             .flat_map(|stage| &stage[1..per_stage - 1])
             .copied()
             .collect();
-        let mut inside = Columns::zeros(inner.len(), joints);
-        let non_finite = sample(path, (grid.start, grid.span), &inner, |joint, column| {
-            inside.store(joint, 0, column);
-        });
+        let (inside, non_finite) = sample(path, (grid.start, grid.span), &inner);
         if let Some((k, joint)) = non_finite {
             return Err(TimingError::NonFinitePath {
                 joint,
