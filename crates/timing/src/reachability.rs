@@ -101,13 +101,14 @@ impl StageLimits {
                     let lim = kappa * lim;
                     // At sᵢ₊₁ the squared speed is x + 2Δu: α = q′ + 2Δq″ there.
                     let alpha = if end == 0 { a } else { a + 2.0 * delta * b };
-                    bands.push(if alpha == 0.0 {
+                    let band = if alpha == 0.0 {
                         let tag = Tag::Limit(Bound::Acceleration { joint });
                         bound_x(b, -lim, lim, tag, &mut lo, &mut hi);
                         Band::NONE
                     } else {
                         Band::symmetric(alpha, b, lim)
-                    });
+                    };
+                    bands.push(band);
                 }
             }
             x_lo.push(lo);

@@ -98,6 +98,12 @@ pub(crate) fn bound_x(
     }
 }
 
+/// The larger of two values, NaN ignored (as [`f64::max`], in fewer instructions).
+#[inline]
+fn larger(a: f64, b: f64) -> f64 {
+    if b > a || a.is_nan() { b } else { a }
+}
+
 /// One line of a stage, resolved: u ≥ c + d·x or u ≤ c + d·x, and what it stands for.
 #[derive(Debug, Clone, Copy)]
 struct Line {
@@ -151,8 +157,9 @@ impl Stage<'_> {
         }
         // Each step changes the active pair; there are at most as many as lines.
         let lines = self.limits.iter().filter(|b| b.is_line()).count() + 1;
-        let (hi, hi_tag) = self.walk(x_hi, hi_tag, true, 2 * lines + 2)?;
-        let (lo, _) = self.walk(x_lo.min(hi), lo_tag, false, 2 * lines + 2)?;
+        let steps = 2 * lines + 2;
+        let (hi, hi_tag) = self.walk(x_hi, hi_tag, true, steps)?;
+        let (lo, _) = self.walk(x_lo.min(hi), lo_tag, false, steps)?;
         Ok(Interval {
             lo: lo.min(hi).max(0.0),
             hi: hi.max(0.0),
@@ -215,11 +222,10 @@ impl Stage<'_> {
             let Some((p, q, g)) = self.active(x) else {
                 return Ok((x, tag));
             };
-            let scale =
-                p.c.abs()
-                    .max(q.c.abs())
-                    .max((p.d * x).abs())
-                    .max((q.d * x).abs());
+            let scale = larger(
+                larger(p.c.abs(), q.c.abs()),
+                larger((p.d * x).abs(), (q.d * x).abs()),
+            );
             if g <= COLLAPSE * scale {
                 return Ok((x, tag));
             }
