@@ -310,19 +310,11 @@ fn refined<P: Profile>(
     let mut scale = vec![1.0; points];
     let mut factor = vec![1.0_f64; points];
     let mut ratios = Vec::with_capacity(points);
-    let samples = if options.check_samples == 0 {
-        None
-    } else {
-        Some(StageSamples::new(
-            path,
-            grid,
-            checked,
-            options.check_samples,
-        )?)
-    };
+    let samples = (options.check_samples > 0)
+        .then(|| StageSamples::new(grid, checked, options.check_samples));
     let limit = 1.0 + options.slack;
     for rounds in 0..=options.max_rounds {
-        let grid_law = reachability::solve(
+        let solved = reachability::solve(
             grid,
             &reachability::Limits {
                 scale: &scale,
@@ -331,8 +323,17 @@ fn refined<P: Profile>(
             options.discretization,
             x_start,
             x_end,
-        )?;
-        let law = law_of(grid, &grid_law)?;
+        )
+        .and_then(|grid_law| Ok((law_of(grid, &grid_law)?, grid_law)));
+        let (law, grid_law) = match solved {
+            Ok(solved) => solved,
+            // A path that is not finite inside a stage is the first fault (the check of the
+            // first round finds it otherwise).
+            Err(e) => {
+                let inside = samples.as_ref().filter(|_| rounds == 0);
+                return Err(inside.and_then(|s| s.non_finite(path, grid)).unwrap_or(e));
+            }
+        };
         let Some(samples) = &samples else {
             return Ok(Refined {
                 grid_law,

@@ -1,117 +1,177 @@
-//! The check of a grid law at fixed instants of every stage, for the refinement: the path's
-//! derivatives there are sampled once ([`StageSamples`]), and each round finds every
-//! stage's worst ratio over limit from them ([`check_stages`]).
+//! The check of a grid law at fixed instants of every stage, for the refinement
+//! ([`check_stages`]).
 //!
-//! A stage's ratio is a largest value, the same whatever the order it is found in, so a round
-//! computes the ratios joint by joint over all the instants at once: the stages' first
-//! instants (grid points), their inner ones, their last ones (grid points again). Only the
-//! worst stage of all is then scanned instant by instant, in the order that names its first
-//! worst instant and limit ([`stage_worst`]).
+//! A stage's ratio over limit is a largest value, the same whatever the order it is found
+//! in, so a check computes the ratios joint by joint over all the instants at once: the
+//! stages' first instants (grid points), their inner ones, sampled from the path as the check
+//! goes (one [`Profile::sample_states`] call per joint and chunk, nothing kept), and their
+//! last ones (grid points again). Only the worst stage of all is then scanned instant by
+//! instant, in the order that names its first worst instant and limit ([`stage_worst`]).
 
 use knotpath_profiles::{Profile, State, Trajectory};
 
-use crate::check::{Checked, Excess, Worst, rates_at, rates_from, speed_rates};
-use crate::columns::{Columns, sample};
+use crate::check::{Checked, Excess, Worst, rates_from, speed_rates};
+use crate::columns::finite_at;
 use crate::error::TimingError;
 use crate::law::TimeLaw;
-use crate::path::GridPath;
+use crate::path::{GridPath, time_at};
 
-/// The most path derivatives [`StageSamples`] keeps (joints × instants, 24 MB of them);
-/// beyond, it evaluates the path at every check.
-const MAX_CACHED: usize = 1 << 20;
+/// Inner instants sampled at a time (their states stay in the first-level cache).
+const CHUNK: usize = 256;
 
 /// The instants at which every stage is checked: `per_stage` evenly spaced values of s on
-/// each stage, both ends included, with the path's derivatives there, evaluated once for all
+/// each stage, both ends included, and the speed limits' rates there, evaluated once for all
 /// the refinement rounds (the check happens at fixed s, so only the law changes).
 pub(crate) struct StageSamples {
     per_stage: usize,
-    /// Every instant, stage by stage.
-    s: Vec<f64>,
-    /// The path's derivatives at the instants inside the stages (`per_stage − 2` a stage),
-    /// when cached; a stage's ends are the grid's.
-    inside: Option<Columns>,
-    /// Each speed limit's |dp/ds| at each instant, when cached.
+    /// The instants inside the stages, `per_stage − 2` a stage (a stage's ends are grid
+    /// points).
+    inner: Vec<f64>,
+    /// Each speed limit's |dp/ds| at each instant, stage by stage, both ends included.
     rates: Vec<f64>,
 }
 
 impl StageSamples {
     /// `per_stage` (at least 2) instants per stage of `grid`.
-    pub fn new<P: Profile>(
-        path: &Trajectory<P>,
-        grid: &GridPath,
-        limits: &Checked<'_>,
-        per_stage: usize,
-    ) -> Result<Self, TimingError> {
+    pub fn new(grid: &GridPath, limits: &Checked<'_>, per_stage: usize) -> Self {
         let per_stage = per_stage.max(2);
-        let stages = grid.s.len() - 1;
-        let mut s = Vec::with_capacity(stages * per_stage);
+        let mut inner = Vec::with_capacity((grid.s.len() - 1) * (per_stage - 2));
         for w in grid.s.windows(2) {
-            for k in 0..per_stage {
-                s.push(if k + 1 == per_stage {
-                    w[1]
-                } else {
-                    w[0] + (w[1] - w[0]) * k as f64 / (per_stage - 1) as f64
-                });
+            for k in 1..per_stage - 1 {
+                inner.push(w[0] + (w[1] - w[0]) * k as f64 / (per_stage - 1) as f64);
             }
         }
-        let joints = grid.joints;
-        if s.len() * (joints + limits.speeds.len()) > MAX_CACHED {
-            return Ok(Self {
-                per_stage,
-                s,
-                inside: None,
-                rates: Vec::new(),
-            });
-        }
-        let inner: Vec<f64> = s
-            .chunks(per_stage)
-            .flat_map(|stage| &stage[1..per_stage - 1])
-            .copied()
-            .collect();
-        let (inside, non_finite) = sample(path, (grid.start, grid.span), &inner);
-        if let Some((k, joint)) = non_finite {
-            return Err(TimingError::NonFinitePath {
-                joint,
-                s: inner[k],
-                time: grid.time_at(inner[k]),
-            });
-        }
-        let mut rates = Vec::with_capacity(s.len() * limits.speeds.len());
+        let mut samples = Self {
+            per_stage,
+            inner,
+            rates: Vec::new(),
+        };
         if !limits.speeds.is_empty() {
             let mut buffer = Vec::new();
-            for (at, &si) in s.iter().enumerate() {
-                match at % per_stage {
-                    0 => rates.extend_from_slice(grid.speed_rates(at / per_stage)),
-                    k if k + 1 == per_stage => {
-                        rates.extend_from_slice(grid.speed_rates(at / per_stage + 1));
-                    }
-                    _ => {
-                        speed_rates(grid, limits, si, &mut buffer);
-                        rates.extend_from_slice(&buffer);
+            for i in 0..grid.s.len() - 1 {
+                for k in 0..per_stage {
+                    match samples.inner_index(i, k) {
+                        None => {
+                            let end = if k == 0 { i } else { i + 1 };
+                            samples.rates.extend_from_slice(grid.speed_rates(end));
+                        }
+                        Some(n) => {
+                            speed_rates(grid, limits, samples.inner[n], &mut buffer);
+                            samples.rates.extend_from_slice(&buffer);
+                        }
                     }
                 }
             }
         }
-        Ok(Self {
-            per_stage,
-            s,
-            inside: Some(inside),
-            rates,
-        })
+        samples
     }
 
-    /// Joint j's state (position 0) at instant k of stage i, from the cache.
-    fn state(&self, grid: &GridPath, inside: &Columns, joint: usize, i: usize, k: usize) -> State {
-        let inner = self.per_stage - 2;
-        match k {
-            0 => grid.columns.state(joint, i),
-            _ if k + 1 == self.per_stage => grid.columns.state(joint, i + 1),
-            _ => inside.state(joint, i * inner + k - 1),
+    /// The index among the inner instants of instant k of stage i (`None` at its ends).
+    #[inline]
+    fn inner_index(&self, i: usize, k: usize) -> Option<usize> {
+        (k > 0 && k + 1 < self.per_stage).then(|| i * (self.per_stage - 2) + k - 1)
+    }
+
+    /// The path parameter of instant k of stage i.
+    #[inline]
+    fn s(&self, grid: &GridPath, i: usize, k: usize) -> f64 {
+        match self.inner_index(i, k) {
+            Some(n) => self.inner[n],
+            None if k == 0 => grid.s[i],
+            None => grid.s[i + 1],
+        }
+    }
+
+    /// The first (instant, joint), in instant order, of the inner instants where the path is
+    /// not finite, as the error it is.
+    pub fn non_finite<P: Profile>(
+        &self,
+        path: &Trajectory<P>,
+        grid: &GridPath,
+    ) -> Option<TimingError> {
+        let mut first: Option<(usize, usize)> = None;
+        for_inner(path, grid, &self.inner, |joint, from, chunk| {
+            if let Some(k) = chunk.non_finite {
+                let at = from + k;
+                if first.is_none_or(|(n, _)| at < n) {
+                    first = Some((at, joint));
+                }
+            }
+        });
+        first.map(|(n, joint)| TimingError::NonFinitePath {
+            joint,
+            s: self.inner[n],
+            time: grid.time_at(self.inner[n]),
+        })
+    }
+}
+
+/// One chunk of a joint's inner instants: q′, q″, q‴ there and the first that is not finite
+/// (q included).
+struct Chunk {
+    d1: [f64; CHUNK],
+    d2: [f64; CHUNK],
+    d3: [f64; CHUNK],
+    len: usize,
+    non_finite: Option<usize>,
+}
+
+/// Samples every joint at the path parameters `s`, [`CHUNK`] at a time, handing
+/// `each(joint, first instant, chunk)` the derivatives with respect to s.
+fn for_inner<P: Profile>(
+    path: &Trajectory<P>,
+    grid: &GridPath,
+    s: &[f64],
+    mut each: impl FnMut(usize, usize, &Chunk),
+) {
+    let (l1, l2) = (grid.span, grid.span * grid.span);
+    let l3 = l2 * grid.span;
+    let mut taus = [0.0; CHUNK];
+    let mut states = [State::default(); CHUNK];
+    let mut chunk = Chunk {
+        d1: [0.0; CHUNK],
+        d2: [0.0; CHUNK],
+        d3: [0.0; CHUNK],
+        len: 0,
+        non_finite: None,
+    };
+    for (joint, profile) in path.iter().enumerate() {
+        for (c, part) in s.chunks(CHUNK).enumerate() {
+            let len = part.len();
+            for (tau, &s) in taus.iter_mut().zip(part) {
+                *tau = time_at(grid.start, grid.span, s);
+            }
+            profile.sample_states(&taus[..len], &mut states[..len]);
+            // 0·x is ±0 for a finite x and NaN otherwise: sums of them, lane by lane, say
+            // whether every value is finite.
+            let mut finite = [0.0_f64; 4];
+            let slots = chunk.d1.iter_mut().zip(&mut chunk.d2).zip(&mut chunk.d3);
+            for (((d1, d2), d3), q) in slots.zip(&states[..len]) {
+                (*d1, *d2, *d3) = (q.velocity * l1, q.acceleration * l2, q.jerk * l3);
+                for (lane, x) in finite.iter_mut().zip([q.position, *d1, *d2, *d3]) {
+                    *lane += 0.0 * x;
+                }
+            }
+            chunk.len = len;
+            chunk.non_finite = (finite != [0.0; 4])
+                .then(|| {
+                    (0..len).find(|&k| {
+                        let q = State {
+                            position: states[k].position,
+                            velocity: chunk.d1[k],
+                            acceleration: chunk.d2[k],
+                            jerk: chunk.d3[k],
+                        };
+                        finite_at(&[q], 0.0, 0.0).is_err()
+                    })
+                })
+                .flatten();
+            each(joint, c * CHUNK, &chunk);
         }
     }
 }
 
-/// The grid law's path speed ṡ at instant k of stage i, at path parameter `s`: on stage i,
+/// The grid law's path speed ṡ on stage i at path parameter `s`: on stage i,
 /// ṡ² = xᵢ + 2uᵢ(s − sᵢ) exactly (the stage's own acceleration at both its ends).
 #[inline]
 fn speed_at(grid: &GridPath, law: &TimeLaw, i: usize, s: f64) -> f64 {
@@ -122,7 +182,7 @@ fn speed_at(grid: &GridPath, law: &TimeLaw, i: usize, s: f64) -> f64 {
 }
 
 /// The worst excess of stage i at its instants, in their order, and each joint's peak |jerk|
-/// there (kept in `jerk`): the path's derivatives from the cache, or evaluated into `states`.
+/// there (kept in `jerk`), the path evaluated into `states`.
 #[allow(clippy::too_many_arguments)]
 fn stage_worst<P: Profile>(
     path: &Trajectory<P>,
@@ -131,7 +191,7 @@ fn stage_worst<P: Profile>(
     limits: &Checked<'_>,
     samples: &StageSamples,
     i: usize,
-    (states, rates): (&mut [State], &mut Vec<f64>),
+    states: &mut [State],
     jerk: &mut [f64],
 ) -> Result<Worst, TimingError> {
     let (t, sd, u) = (
@@ -143,7 +203,7 @@ fn stage_worst<P: Profile>(
     let mut worst = Worst::NONE;
     for k in 0..samples.per_stage {
         let at = i * samples.per_stage + k;
-        let s = samples.s[at];
+        let s = samples.s(grid, i, k);
         let speed = speed_at(grid, law, i, s);
         let mean = sd[i] + speed;
         let time = t[i]
@@ -152,17 +212,17 @@ fn stage_worst<P: Profile>(
             } else {
                 0.0
             };
-        let motion = [s, speed, u[i]];
-        match &samples.inside {
-            Some(inside) => {
+        match samples.inner_index(i, k) {
+            Some(_) => grid.derivatives(path, s, states)?,
+            None => {
+                let end = if k == 0 { i } else { i + 1 };
                 for (joint, q) in states.iter_mut().enumerate() {
-                    *q = samples.state(grid, inside, joint, i, k);
+                    *q = grid.columns.state(joint, end);
                 }
-                let here = &samples.rates[at * speeds..(at + 1) * speeds];
-                rates_from(states, here, limits, motion, time, &mut worst);
             }
-            None => rates_at(path, grid, limits, motion, time, states, rates, &mut worst)?,
         }
+        let here = &samples.rates[at * speeds..(at + 1) * speeds];
+        rates_from(states, here, limits, [s, speed, u[i]], time, &mut worst);
         for (peak, q) in jerk.iter_mut().zip(states.iter()) {
             let j = q.jerk * speed * speed * speed + 3.0 * q.acceleration * speed * u[i];
             *peak = peak.max(j.abs());
@@ -174,6 +234,9 @@ fn stage_worst<P: Profile>(
 /// The largest ratio over limit on each stage of the grid law at its [`StageSamples`] (into
 /// `ratios`), the worst excess of all (that of the first stage with the largest ratio), and
 /// each joint's peak |jerk| inside the stages there (into `jerk`).
+///
+/// # Errors
+/// [`TimingError::NonFinitePath`] where the path is not finite at an inner instant.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn check_stages<P: Profile>(
     path: &Trajectory<P>,
@@ -187,25 +250,10 @@ pub(crate) fn check_stages<P: Profile>(
 ) -> Result<Option<Excess>, TimingError> {
     jerk.fill(0.0);
     ratios.clear();
-    let stages = grid.s.len() - 1;
-    let mut rates = Vec::with_capacity(limits.speeds.len());
-    let Some(inside) = &samples.inside else {
-        let mut worst: Option<Excess> = None;
-        for i in 0..stages {
-            let buffers = (&mut *states, &mut rates);
-            let e = stage_worst(path, grid, law, limits, samples, i, buffers, jerk)?.overall();
-            ratios.push(e.ratio);
-            worst = match worst {
-                Some(w) if w.ratio >= e.ratio => Some(w),
-                _ => Some(e),
-            };
-        }
-        return Ok(worst);
-    };
-    let [first, inner, last] = instant_ratios(grid, law, limits, samples, inside, jerk);
+    let [first, inner, last] = instant_ratios(path, grid, law, limits, samples, jerk)?;
     let per_inner = samples.per_stage - 2;
     let mut best: Option<(usize, f64)> = None;
-    for i in 0..stages {
+    for i in 0..grid.s.len() - 1 {
         let range = i * per_inner..(i + 1) * per_inner;
         // Stage i's instants: its first, its last and its inner ones.
         let of = |which: fn(&Ratios) -> &[f64]| {
@@ -213,16 +261,13 @@ pub(crate) fn check_stages<P: Profile>(
             ends.into_iter()
                 .chain(which(&inner)[range.clone()].iter().copied())
         };
-        let largest = |m: f64, r: f64| if r > m { r } else { m };
         let (sp, ac) = (
-            of(|r| &r.fast).fold(0.0, largest),
-            of(|r| &r.hard).fold(0.0, largest),
+            of(|r| &r.fast).fold(0.0, larger),
+            of(|r| &r.hard).fold(0.0, larger),
         );
-        let nan = of(|r| &r.nan).sum::<f64>().is_nan();
-        let ratio = if nan {
+        let ratio = if sp.is_nan() || ac.is_nan() {
             // A NaN wins where it is found: the stage's own scan says which.
-            let buffers = (&mut *states, &mut rates);
-            stage_worst(path, grid, law, limits, samples, i, buffers, jerk)?
+            stage_worst(path, grid, law, limits, samples, i, states, jerk)?
                 .overall()
                 .ratio
         } else if ac > sp {
@@ -239,20 +284,23 @@ pub(crate) fn check_stages<P: Profile>(
     match best {
         None => Ok(None),
         Some((i, _)) => {
-            let buffers = (&mut *states, &mut rates);
-            let worst = stage_worst(path, grid, law, limits, samples, i, buffers, jerk)?;
+            let worst = stage_worst(path, grid, law, limits, samples, i, states, jerk)?;
             Ok(Some(worst.overall()))
         }
     }
 }
 
-/// Per instant, the largest speed-type and acceleration ratios over every joint and speed
-/// limit, a sum of ratios that turns NaN with one, and the last joint's |jerk|.
+/// The larger of `m` and `r`, NaN kept: once NaN, NaN.
+#[inline]
+fn larger(m: f64, r: f64) -> f64 {
+    if r > m || r.is_nan() { r } else { m }
+}
+
+/// Per instant of a list, the largest speed-type and acceleration ratios over every joint
+/// and speed limit (NaN where one is NaN).
 struct Ratios {
     fast: Vec<f64>,
     hard: Vec<f64>,
-    nan: Vec<f64>,
-    jerk: Vec<f64>,
 }
 
 impl Ratios {
@@ -260,112 +308,124 @@ impl Ratios {
         Self {
             fast: vec![0.0; len],
             hard: vec![0.0; len],
-            nan: vec![0.0; len],
-            jerk: vec![0.0; len],
         }
     }
 }
 
 /// The [`Ratios`] at the stages' first, inner and last instants (each joint's peak |jerk|
 /// kept in `jerk`).
-fn instant_ratios(
+fn instant_ratios<P: Profile>(
+    path: &Trajectory<P>,
     grid: &GridPath,
     law: &TimeLaw,
     limits: &Checked<'_>,
     samples: &StageSamples,
-    inside: &Columns,
     jerk: &mut [f64],
-) -> [Ratios; 3] {
+) -> Result<[Ratios; 3], TimingError> {
     let (per_stage, stages) = (samples.per_stage, grid.s.len() - 1);
     let u = law.stage_accelerations();
     // The path speed and acceleration at the three kinds of instants.
     let (mut first, mut inner, mut last) = (
         Vec::with_capacity(stages),
-        Vec::with_capacity(inside.len),
+        Vec::with_capacity(samples.inner.len()),
         Vec::with_capacity(stages),
     );
-    let mut inner_u = Vec::with_capacity(inside.len);
-    for (i, stage) in samples.s.chunks(per_stage).enumerate() {
-        first.push(speed_at(grid, law, i, stage[0]));
-        for &s in &stage[1..per_stage - 1] {
-            inner.push(speed_at(grid, law, i, s));
+    let mut inner_u = Vec::with_capacity(samples.inner.len());
+    for i in 0..stages {
+        first.push(speed_at(grid, law, i, grid.s[i]));
+        for k in 1..per_stage - 1 {
+            inner.push(speed_at(grid, law, i, samples.s(grid, i, k)));
             inner_u.push(u[i]);
         }
-        last.push(speed_at(grid, law, i, stage[per_stage - 1]));
+        last.push(speed_at(grid, law, i, grid.s[i + 1]));
     }
     let mut out = [
         Ratios::new(stages),
-        Ratios::new(inside.len),
+        Ratios::new(samples.inner.len()),
         Ratios::new(stages),
     ];
+    let inverse = |j: usize| [limits.inverse_velocity[j], limits.inverse_acceleration[j]];
     let points = grid.s.len();
     for (j, peak) in jerk.iter_mut().enumerate() {
-        let inverse = [limits.inverse_velocity[j], limits.inverse_acceleration[j]];
         let at_grid = grid.columns.joint(j);
-        let parts = [
-            (at_grid.map(|c| &c[..points - 1]), [&first[..], u]),
-            (inside.joint(j), [&inner[..], &inner_u[..]]),
-            (at_grid.map(|c| &c[1..]), [&last[..], u]),
+        let ends = [
+            (at_grid.map(|c| &c[..points - 1]), [&first[..], u], 0),
+            (at_grid.map(|c| &c[1..]), [&last[..], u], 2),
         ];
-        for ((path, motion), out) in parts.into_iter().zip(&mut out) {
-            joint_ratios(path, motion, inverse, out);
-            *peak = peak.max(largest(&out.jerk));
+        for (path, motion, part) in ends {
+            *peak = peak.max(joint_ratios(path, motion, inverse(j), &mut out[part], 0));
         }
+    }
+    let mut non_finite: Option<(usize, usize)> = None;
+    for_inner(path, grid, &samples.inner, |j, from, chunk| {
+        if let Some(k) = chunk.non_finite {
+            if non_finite.is_none_or(|(n, _)| from + k < n) {
+                non_finite = Some((from + k, j));
+            }
+            return;
+        }
+        let len = chunk.len;
+        let here = [&chunk.d1[..len], &chunk.d2[..len], &chunk.d3[..len]];
+        let motion = [&inner[from..from + len], &inner_u[from..from + len]];
+        jerk[j] = jerk[j].max(joint_ratios(here, motion, inverse(j), &mut out[1], from));
+    });
+    if let Some((n, joint)) = non_finite {
+        return Err(TimingError::NonFinitePath {
+            joint,
+            s: samples.inner[n],
+            time: grid.time_at(samples.inner[n]),
+        });
     }
     let count = limits.speeds.len();
     for (index, limit) in limits.speeds.iter().enumerate() {
         for (at, &rate) in samples.rates.iter().skip(index).step_by(count).enumerate() {
             let (i, k) = (at / per_stage, at % per_stage);
-            let (part, n, speed) = match k {
-                0 => (0, i, first[i]),
-                _ if k + 1 == per_stage => (2, i, last[i]),
-                _ => (
-                    1,
-                    i * (per_stage - 2) + k - 1,
-                    inner[i * (per_stage - 2) + k - 1],
-                ),
+            let (part, n, speed) = match samples.inner_index(i, k) {
+                None if k == 0 => (0, i, first[i]),
+                None => (2, i, last[i]),
+                Some(n) => (1, n, inner[n]),
             };
-            let ratio = rate * speed / limit.limit;
-            let out = &mut out[part];
-            out.fast[n] = if ratio > out.fast[n] {
-                ratio
-            } else {
-                out.fast[n]
-            };
-            out.nan[n] += ratio;
+            let fast = &mut out[part].fast[n];
+            *fast = larger(*fast, rate * speed / limit.limit);
         }
     }
-    out
+    Ok(out)
 }
 
-/// One joint's ratios at every instant of a list (its q′, q″, q‴ in `path`, the path speed
-/// and acceleration in `motion`, its inverse velocity and acceleration limits in `inverse`),
-/// kept in `out`, its |jerk| into `out.jerk`.
-fn joint_ratios(path: [&[f64]; 3], motion: [&[f64]; 2], inverse: [f64; 2], out: &mut Ratios) {
+/// One joint's ratios at instants `from`, `from + 1`, … of a list (its q′, q″, q‴ there in
+/// `path`, the path speed and acceleration in `motion`, its inverse velocity and acceleration
+/// limits in `inverse`), kept in `out`; its peak |jerk| there.
+fn joint_ratios(
+    path: [&[f64]; 3],
+    motion: [&[f64]; 2],
+    inverse: [f64; 2],
+    out: &mut Ratios,
+    from: usize,
+) -> f64 {
     let [iv, ia] = inverse;
-    let len = out.fast.len();
-    // Equal lengths up front, so that the loop runs without bounds checks (and in lanes).
-    let ([d1, d2, d3], [speed, u]) = (path.map(|c| &c[..len]), motion.map(|c| &c[..len]));
-    let (fast, hard) = (&mut out.fast[..len], &mut out.hard[..len]);
-    let (nan, jerk) = (&mut out.nan[..len], &mut out.jerk[..len]);
-    for k in 0..len {
-        let (v, a, sd, u) = (d1[k], d2[k], speed[k], u[k]);
-        let x = sd * sd;
-        let velocity = (v * sd).abs() * iv;
-        let acceleration = (a * x + v * u).abs() * ia;
-        jerk[k] = (d3[k] * sd * sd * sd + 3.0 * a * sd * u).abs();
-        fast[k] = if velocity > fast[k] {
-            velocity
-        } else {
-            fast[k]
-        };
-        hard[k] = if acceleration > hard[k] {
-            acceleration
-        } else {
-            hard[k]
-        };
-        nan[k] += velocity + acceleration;
+    let mut peak = 0.0_f64;
+    let mut jerk = [0.0; CHUNK];
+    for start in (0..path[0].len()).step_by(CHUNK) {
+        let len = CHUNK.min(path[0].len() - start);
+        let range = start..start + len;
+        // Equal lengths up front, so that the loop runs without bounds checks (and in lanes).
+        let [d1, d2, d3] = path.map(|c| &c[range.clone()]);
+        let [speed, u] = motion.map(|c| &c[range.clone()]);
+        let at = from + start..from + start + len;
+        let (fast, hard) = (&mut out.fast[at.clone()], &mut out.hard[at]);
+        let jerk = &mut jerk[..len];
+        for k in 0..len {
+            let (v, a, sd, u) = (d1[k], d2[k], speed[k], u[k]);
+            let x = sd * sd;
+            let velocity = (v * sd).abs() * iv;
+            let acceleration = (a * x + v * u).abs() * ia;
+            jerk[k] = (d3[k] * sd * sd * sd + 3.0 * a * sd * u).abs();
+            fast[k] = larger(fast[k], velocity);
+            hard[k] = larger(hard[k], acceleration);
+        }
+        peak = peak.max(largest(jerk));
     }
+    peak
 }
 
 /// The largest of `values` and 0, NaN ignored (as f64::max does), in lanes.
