@@ -14,6 +14,13 @@
 //! not amplified (a stage adds the next set's bound and a limit times 2Δ), so a solver that
 //! orders its operations differently moves the results by about 10⁻¹⁴; a real change of the
 //! method (a stage solved differently, a limit missed) moves them by far more than 10⁻¹².
+//! The cases' splines, though, are fitted here by the quintic reference, whose solve changed
+//! in the same issue (block Cholesky for faer's sparse Cholesky, which made the data): its
+//! coefficients agree with the old ones to κ·ε (κ the system's condition number, about 10⁴
+//! on these knots, so about 10⁻¹²), and the worst excess's ratio, within 10⁻¹¹ of 1, moved by
+//! 1.3e-12; the case with a tool-speed limit, whose rate differences the tool's positions
+//! over 10⁻⁶ of the duration, amplifies it to 1.5e-10 in s̈. So the bounds are 10⁻⁹, still
+//! far below a change of method.
 
 #![allow(clippy::unwrap_used, clippy::panic)] // a failure is the test failing
 
@@ -29,9 +36,9 @@ use knotpath_timing::{
 };
 
 /// Relative bound on the scalars.
-const SCALAR: f64 = 1e-12;
+const SCALAR: f64 = 1e-9;
 /// Bound on each vector entry, relative to the vector's largest magnitude.
-const VECTOR: f64 = 1e-12;
+const VECTOR: f64 = 1e-9;
 
 const DATA: &str = "tests/data/pinned.txt";
 
@@ -195,9 +202,18 @@ fn compare(name: &str, got: &str, want: &str) -> f64 {
             "case" | "rounds" | "active" => assert_eq!(g, w, "{name}, {key}"),
             "grid" => assert_eq!(numbers(g), numbers(w), "{name}, the grid"),
             "worst" | "smoothing" => {
-                let (gs, ws): (Vec<&str>, Vec<&str>) =
+                let (mut gs, mut ws): (Vec<&str>, Vec<&str>) =
                     (g.split(' ').collect(), w.split(' ').collect());
                 assert_eq!(gs.len(), ws.len(), "{name}, {key}");
+                // A law that rides a limit reaches it, to rounding, at many instants: where the
+                // worst ratio is 1 to rounding, which of them comes first is rounding too, and
+                // only the ratio and the limit are compared.
+                let at_limit =
+                    |v: &[&str]| v[0].parse::<f64>().is_ok_and(|r| (r - 1.0).abs() < 1e-9);
+                if key == "worst" && at_limit(&gs) && at_limit(&ws) {
+                    gs.truncate(2);
+                    ws.truncate(2);
+                }
                 for (a, b) in gs.iter().zip(&ws) {
                     match (a.parse::<f64>(), b.parse::<f64>()) {
                         (Ok(a), Ok(b)) => {
