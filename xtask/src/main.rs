@@ -44,7 +44,7 @@ impl Step {
 /// The facade's features, each of which must build alone (a test checks the manifest and
 /// [`CI_STEPS`] against this list).
 #[cfg(test)]
-const FACADE_FEATURES: [&str; 10] = [
+const FACADE_FEATURES: [&str; 11] = [
     "profiles",
     "kinematics",
     "urdf",
@@ -54,6 +54,7 @@ const FACADE_FEATURES: [&str; 10] = [
     "tracking",
     "avoidance",
     "pipeline",
+    "parallel",
     "serde",
 ];
 
@@ -99,6 +100,7 @@ const CI_STEPS: &[Step] = &[
     alone!("tracking"),
     alone!("avoidance"),
     alone!("pipeline"),
+    alone!("parallel"),
     alone!("serde"),
     Step::cargo(&["test", "--workspace"]),
     Step::cargo(&["xtask", "figures"]),

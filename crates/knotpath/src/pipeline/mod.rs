@@ -37,6 +37,7 @@ mod ends;
 mod error;
 mod grading;
 mod limits;
+mod many;
 mod report;
 mod spline;
 mod timing;
@@ -48,6 +49,7 @@ pub use ends::{
 pub use error::{PipelineError, Quantity, RefinementLimit};
 pub use grading::GRADING_RATIO;
 pub use limits::LIMIT_SLACK;
+pub use many::plan_many;
 pub use report::{JointSummary, PipelineReport, PlannedPath};
 pub use spline::{JointSpline, SplineChoice};
 #[cfg(feature = "tracking")]
