@@ -9,6 +9,9 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 /// How long a stage runs before its progress shows.
 pub const SHOW_AFTER: Duration = Duration::from_millis(300);
 
+/// Steps counted before the bar is told and the clock read (a step is one sample).
+pub const TICKS_PER_UPDATE: u64 = 256;
+
 /// Whether progress may be drawn at all: standard error is a terminal.
 #[must_use]
 pub fn enabled() -> bool {
@@ -21,12 +24,14 @@ pub struct Stage {
     started: Instant,
     shown: bool,
     enabled: bool,
+    /// Steps done since the bar was last told.
+    pending: u64,
 }
 
 impl Stage {
     /// A stage with `message`, and `total` steps if they are known. Hidden until
-    /// [`SHOW_AFTER`] has passed at a call of [`tick`](Self::tick) (or, with no count, until the
-    /// spinner's own ticks find it still running).
+    /// [`SHOW_AFTER`] has passed at an update of [`tick`](Self::tick) (or, with no count,
+    /// until the spinner's own ticks find it still running).
     #[must_use]
     pub fn start(message: &str, total: Option<u64>, enabled: bool) -> Self {
         let bar = match total {
@@ -47,6 +52,7 @@ impl Stage {
             started: Instant::now(),
             shown: false,
             enabled,
+            pending: 0,
         }
     }
 
@@ -77,10 +83,20 @@ impl Stage {
         out
     }
 
-    /// One step done.
+    /// One step done. The bar is told every [`TICKS_PER_UPDATE`] steps, and nothing at all
+    /// when progress is off.
+    #[inline]
     pub fn tick(&mut self) {
-        self.bar.inc(1);
-        if self.enabled && !self.shown && self.started.elapsed() >= SHOW_AFTER {
+        if !self.enabled {
+            return;
+        }
+        self.pending += 1;
+        if self.pending < TICKS_PER_UPDATE {
+            return;
+        }
+        self.bar.inc(self.pending);
+        self.pending = 0;
+        if !self.shown && self.started.elapsed() >= SHOW_AFTER {
             self.bar.set_draw_target(ProgressDrawTarget::stderr());
             self.shown = true;
         }
