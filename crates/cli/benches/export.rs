@@ -2,8 +2,9 @@
 //! checked (limits, rates, the path by forward kinematics) and streamed as CSV and JSON,
 //! in bytes (of both files) per second: into sinks that count the bytes (`export/sink`),
 //! and into real files in a temporary directory (`export/files`), by the wall clock; and
-//! into the sinks by the CPU time of the bench's thread (`export-cpu/sink`), which other
-//! work on a shared machine does not inflate.
+//! into the sinks by the CPU time of all the process's threads (`export-cpu/sink`), which
+//! other work on a shared machine does not inflate. The export runs on rayon's pool:
+//! `RAYON_NUM_THREADS=1` measures it on one thread.
 
 #![allow(clippy::unwrap_used)] // helpers of a bench
 
@@ -83,15 +84,20 @@ impl Planned {
     }
 }
 
-/// The CPU time of the calling thread, from `/proc/thread-self/schedstat` (Linux), ns.
+/// The CPU time of the process's threads (the bench's and rayon's, which live as long as
+/// the process), from `/proc/self/task/*/schedstat` (Linux), ns.
 struct CpuTime;
 
 impl CpuTime {
     fn now() -> u64 {
-        std::fs::read_to_string("/proc/thread-self/schedstat")
-            .ok()
-            .and_then(|s| s.split_whitespace().next()?.parse().ok())
-            .unwrap_or(0)
+        let Ok(tasks) = std::fs::read_dir("/proc/self/task") else {
+            return 0;
+        };
+        tasks
+            .flatten()
+            .filter_map(|task| std::fs::read_to_string(task.path().join("schedstat")).ok())
+            .filter_map(|s| s.split_whitespace().next()?.parse::<u64>().ok())
+            .sum()
     }
 }
 

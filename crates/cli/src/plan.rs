@@ -13,7 +13,7 @@ use knotpath::profiles::Trajectory;
 use knotpath::timing::{TimeScaling, TimingOptions, time_optimal_with};
 use knotpath::tracking::track;
 
-use crate::arm::{BuiltArm, JobArm, Motors};
+use crate::arm::{BuiltArm, JobArm, JobPath, Motors};
 pub use crate::arm::{RATE_SAMPLES, REACH_SAMPLES};
 use crate::fields::FieldError;
 pub use crate::outcome::{KnotRow, PlanError, PlanFailure};
@@ -24,7 +24,7 @@ use crate::request::{AvoidRequest, JointsRequest, Motion, Request};
 /// the arm's forward kinematics, within the tolerances.
 pub struct PathCheck {
     /// The path.
-    pub path: Box<dyn CartesianPath>,
+    pub path: JobPath,
     /// The arm, in its configuration.
     pub arm: Arc<dyn JobArm>,
     /// The tolerances: position (m) and, for an arm that controls it, orientation (rad).
@@ -150,13 +150,22 @@ fn law_rates(arm: &BuiltArm, profiles: &Trajectory, rate: f64) -> Result<(), Fie
 /// [`PlanError::Field`] for a path the arm cannot reach, [`PlanError::Failure`] for a stage
 /// that failed.
 pub fn plan(request: Request) -> Result<JobPlan, PlanError> {
-    check_reach(&request)?;
     let tracking = request.tracking.as_ref();
     let timing = request.timing.as_ref();
     let arm = &request.arm;
+    if !matches!(request.motion, Motion::Cartesian(_)) {
+        check_reach(&request)?;
+    }
     let mut plan = match request.motion {
         Motion::Cartesian(c) => {
-            let planned = arm.object().plan_cartesian(&c, tracking)?;
+            // The path's checks (`check_reach`'s) and its plan at once (rayon's pool), as
+            // neither needs the other: the checks' refusal, if any, is what is reported.
+            let (checked, planned) = rayon::join(
+                || arm.object().check_cartesian(&c),
+                || arm.object().plan_cartesian(&c, tracking),
+            );
+            checked?;
+            let planned = planned?;
             let path_check = (c.checks == OutputChecks::Enforce).then(|| PathCheck {
                 path: c.path,
                 arm: Arc::clone(arm.object()),

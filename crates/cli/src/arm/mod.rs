@@ -24,10 +24,14 @@ use crate::fields::FieldError;
 use crate::job::ArmModel;
 use crate::outcome::{KnotRow, PlanError};
 
+/// A job's Cartesian path, of any kind (shared by threads: the export checks samples on
+/// several).
+pub type JobPath = Box<dyn CartesianPath + Send + Sync>;
+
 /// A Cartesian path and how to approximate it.
 pub struct CartesianRequest {
     /// The path.
-    pub path: Box<dyn CartesianPath>,
+    pub path: JobPath,
     /// The knot tolerances.
     pub tolerances: Tolerances,
     /// The Cartesian stage's settings.

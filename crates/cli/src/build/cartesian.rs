@@ -1,12 +1,12 @@
 //! `[tolerances]` and `[spline]` → how a Cartesian path is approximated and checked.
 
 use knotpath::cartesian::thesis::THESIS_TOLERANCES;
-use knotpath::cartesian::{CartesianPath, Segmentation, Settings, Tolerances};
+use knotpath::cartesian::{Segmentation, Settings, Tolerances};
 use knotpath::pipeline::{
     EndStates, MIN_ENFORCED_CHECK_SAMPLES, OutputChecks, SPLINE_CHECK_SAMPLES, SplineChoice,
 };
 
-use crate::arm::CartesianRequest;
+use crate::arm::{CartesianRequest, JobPath};
 use crate::fields::{FieldError, positive, resolvable};
 use crate::job::{Job, ToleranceSpec};
 
@@ -23,10 +23,7 @@ pub const MAX_JOB_CHECK_SAMPLES: usize = 1024;
 /// Default orientation tolerance, rad, when `[tolerances]` gives only a position.
 pub const DEFAULT_ORIENTATION_TOLERANCE: f64 = THESIS_TOLERANCES.orientation;
 
-pub(super) fn cartesian(
-    job: &Job,
-    path: Box<dyn CartesianPath>,
-) -> Result<CartesianRequest, FieldError> {
+pub(super) fn cartesian(job: &Job, path: JobPath) -> Result<CartesianRequest, FieldError> {
     let Some(spec) = &job.tolerances else {
         return Err(FieldError::new(
             "tolerances",

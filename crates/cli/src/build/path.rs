@@ -5,13 +5,13 @@ use knotpath::avoidance::{
     self, MAX_DURATION, MAX_VIA_POINTS, MIN_DURATION, MIN_SAMPLES, ModeChoice, Obstacle,
 };
 use knotpath::cartesian::thesis::{THESIS_CYCLOID_SCALE, THESIS_END_TIME, THESIS_START_TIME};
-use knotpath::cartesian::{CartesianPath, CornerPath, LinePath, ThesisCycloid};
+use knotpath::cartesian::{CornerPath, LinePath, ThesisCycloid};
 use knotpath::profiles::{Profile, ProfileError, Sequence, Trajectory};
 use knotpath::splines::ViaPointTrajectory;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
 use super::spline::{build_spline, chord_length_times, spline_law};
-use crate::arm::BuiltArm;
+use crate::arm::{BuiltArm, JobPath};
 use crate::fields::{
     FieldError, MAX_LENGTH, MAX_TIME, MIN_INTERVAL, duration, finite, increasing, instant, length,
     one_per, point,
@@ -59,7 +59,7 @@ pub(super) fn blend(field: &str, law: &LawSpec) -> Result<f64, FieldError> {
     }
 }
 
-pub(super) fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
+pub(super) fn build_line(spec: &LineSpec) -> Result<JobPath, FieldError> {
     let field = "path.law";
     let law = &spec.law;
     let duration = match law.duration {
@@ -97,7 +97,7 @@ pub(super) fn build_line(spec: &LineSpec) -> Result<Box<dyn CartesianPath>, Fiel
     Ok(Box::new(path))
 }
 
-pub(super) fn build_corners(spec: &CornersSpec) -> Result<Box<dyn CartesianPath>, FieldError> {
+pub(super) fn build_corners(spec: &CornersSpec) -> Result<JobPath, FieldError> {
     let points = spec
         .points
         .iter()
@@ -131,9 +131,7 @@ pub(super) fn build_corners(spec: &CornersSpec) -> Result<Box<dyn CartesianPath>
     Ok(Box::new(path))
 }
 
-pub(super) fn build_cycloid(
-    spec: &ThesisCycloidSpec,
-) -> Result<Box<dyn CartesianPath>, FieldError> {
+pub(super) fn build_cycloid(spec: &ThesisCycloidSpec) -> Result<JobPath, FieldError> {
     let scale = length("path.scale", spec.scale.unwrap_or(THESIS_CYCLOID_SCALE))?;
     let start = instant(
         "path.start_time",

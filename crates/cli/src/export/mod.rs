@@ -13,7 +13,7 @@ use knotpath::profiles::SampleGrid;
 use serde::Serialize;
 
 pub use self::staging::Staging;
-pub use self::stream::{CHUNK, stream_trajectory, write_knots};
+pub use self::stream::{BLOCK, BLOCKS_PER_THREAD, stream_trajectory, write_knots};
 use crate::plan::PathCheck;
 
 /// The trajectory's file names in the output directory.

@@ -1,8 +1,10 @@
 //! The trajectory streamed to CSV and JSON, every sample checked first; the knot table.
 
 use std::io::{self, Write};
+use std::ops::Range;
 
 use knotpath::profiles::{Profile, State};
+use rayon::prelude::*;
 
 use super::text::{Numbers, plain_from_json, push_integer};
 use super::{
@@ -11,17 +13,24 @@ use super::{
 };
 use crate::plan::KnotRow;
 
-/// The text of each file is gathered into a buffer and handed to its writer in pieces of
-/// about this size (bytes).
-pub const CHUNK: usize = 64 * 1024;
+/// Samples per block: the trajectory is sampled, checked and printed a block at a time,
+/// the blocks shared out over the threads.
+pub const BLOCK: usize = 64;
+
+/// Blocks printed at once per thread before they are written (in order).
+pub const BLOCKS_PER_THREAD: usize = 2;
 
 /// Samples the trajectory at its instants, checks each sample and writes it as a CSV row
 /// and a JSON point; refuses a sample that is not finite, outside the joint limits (by more
 /// than [`LIMIT_SLACK`]), beyond a velocity or acceleration limit, or (with a path check)
 /// off the path by more than the tolerances. `tick` is called once per sample (for
-/// progress). Nothing is held but one sample and, per file, the text not yet written (up to
-/// [`CHUNK`] bytes and a row): the writers get the text in pieces of that size, and after a
-/// refusal get nothing more.
+/// progress).
+///
+/// The samples are taken in blocks of [`BLOCK`], sampled, checked and printed in parallel
+/// (rayon's pool), [`BLOCKS_PER_THREAD`] blocks per thread at a time, and written in order:
+/// nothing is held but those blocks' text, however long the trajectory. The first sample
+/// refused is the one a sample-by-sample pass refuses, and the writers get nothing from it
+/// on; the text is the same on any number of threads.
 ///
 /// The CSV: `time`, then `<joint>_q`, `<joint>_qdot`, `<joint>_qddot` for each joint (s, rad,
 /// rad/s, rad/s²). The JSON: a ROS `JointTrajectory` ([`JointTrajectoryPoint`] for each
@@ -39,59 +48,165 @@ pub fn stream_trajectory(
     json: &mut impl Write,
     mut tick: impl FnMut(),
 ) -> Result<SampleSummary, StreamError> {
-    let mut out = Out::new(csv, json);
-    out.header(trajectory)?;
-    let joints = trajectory.profiles.len();
+    csv.write_all(&csv_header(trajectory)).map_err(to_csv)?;
+    json.write_all(&json_header(trajectory)?).map_err(to_json)?;
     let grid = &trajectory.grid;
-    let mut ranges = vec![
-        JointRange {
-            lowest: f64::INFINITY,
-            highest: f64::NEG_INFINITY,
-            max_velocity: 0.0,
-            max_acceleration: 0.0,
-        };
-        joints
-    ];
-    let (mut states, mut positions) = (vec![State::default(); joints], vec![0.0; joints]);
-    for (k, t) in grid.instants().enumerate() {
-        for (j, ((profile, state), range)) in trajectory
-            .profiles
-            .iter()
-            .zip(&mut states)
-            .zip(&mut ranges)
-            .enumerate()
-        {
-            *state = profile.state(t);
-            check(trajectory, j, t, state)?;
-            positions[j] = state.position;
-            range.lowest = range.lowest.min(state.position);
-            range.highest = range.highest.max(state.position);
-            range.max_velocity = range.max_velocity.max(state.velocity.abs());
-            range.max_acceleration = range.max_acceleration.max(state.acceleration.abs());
-        }
-        if let Some(check) = trajectory.path_check {
-            let deviation = check.deviation(t, &positions);
-            let tolerance = check.tolerance;
-            let slack = 1.0 + DEVIATION_SLACK;
-            if !(deviation.position <= tolerance.position * slack
-                && deviation.orientation <= tolerance.orientation * slack)
-            {
-                return Err(StreamError::OffPath {
-                    time: t,
-                    deviation,
-                    tolerance,
-                });
+    let count = grid.count();
+    let blocks = count.div_ceil(BLOCK);
+    let window = BLOCKS_PER_THREAD * rayon::current_num_threads().max(1);
+    let mut ranges = vec![JointRange::EMPTY; trajectory.profiles.len()];
+    for first in (0..blocks).step_by(window) {
+        let printed: Vec<Result<Block, StreamError>> = (first..blocks.min(first + window))
+            .into_par_iter()
+            .map(|b| Block::print(trajectory, b * BLOCK..count.min((b + 1) * BLOCK)))
+            .collect();
+        for block in printed {
+            let block = block?;
+            csv.write_all(&block.csv).map_err(to_csv)?;
+            json.write_all(&block.json).map_err(to_json)?;
+            for (range, of_block) in ranges.iter_mut().zip(&block.ranges) {
+                range.include(of_block);
             }
+            (0..block.samples).for_each(|_| tick());
         }
-        out.sample(k == 0, t, Duration::from_seconds(t - grid.start()), &states)?;
-        tick();
     }
-    out.finish()?;
+    json.write_all(b"\n  ]\n}\n").map_err(to_json)?;
     Ok(SampleSummary {
-        samples: grid.count(),
+        samples: count,
         span: (grid.start(), grid.end()),
         joints: ranges,
     })
+}
+
+impl JointRange {
+    /// The range of no sample.
+    const EMPTY: Self = Self {
+        lowest: f64::INFINITY,
+        highest: f64::NEG_INFINITY,
+        max_velocity: 0.0,
+        max_acceleration: 0.0,
+    };
+
+    /// Widened to hold `other`'s samples too.
+    #[inline]
+    fn include(&mut self, other: &Self) {
+        self.lowest = self.lowest.min(other.lowest);
+        self.highest = self.highest.max(other.highest);
+        self.max_velocity = self.max_velocity.max(other.max_velocity);
+        self.max_acceleration = self.max_acceleration.max(other.max_acceleration);
+    }
+
+    /// Widened to hold `state`.
+    #[inline]
+    fn sample(&mut self, state: &State) {
+        self.include(&Self {
+            lowest: state.position,
+            highest: state.position,
+            max_velocity: state.velocity.abs(),
+            max_acceleration: state.acceleration.abs(),
+        });
+    }
+}
+
+/// The CSV's header row.
+fn csv_header(trajectory: &Trajectory<'_>) -> Vec<u8> {
+    let mut text = b"time".to_vec();
+    for name in trajectory.names {
+        for column in ["_q", "_qdot", "_qddot"] {
+            text.push(b',');
+            text.extend_from_slice(name.as_bytes());
+            text.extend_from_slice(column.as_bytes());
+        }
+    }
+    text.push(b'\n');
+    text
+}
+
+/// The JSON up to its first point.
+fn json_header(trajectory: &Trajectory<'_>) -> Result<Vec<u8>, StreamError> {
+    let header = Header {
+        stamp: Duration { sec: 0, nanosec: 0 },
+        frame_id: String::new(),
+    };
+    let mut text = b"{\n  \"header\": ".to_vec();
+    serde_json::to_writer(&mut text, &header).map_err(|e| to_json(e.into()))?;
+    text.extend_from_slice(b",\n  \"joint_names\": ");
+    serde_json::to_writer(&mut text, trajectory.names).map_err(|e| to_json(e.into()))?;
+    text.extend_from_slice(b",\n  \"points\": [");
+    Ok(text)
+}
+
+/// A block of samples, checked and printed.
+struct Block {
+    samples: usize,
+    csv: Vec<u8>,
+    json: Vec<u8>,
+    ranges: Vec<JointRange>,
+}
+
+impl Block {
+    /// Samples `indices` of the grid: each sample checked, then printed.
+    fn print(trajectory: &Trajectory<'_>, indices: Range<usize>) -> Result<Self, StreamError> {
+        let joints = trajectory.profiles.len();
+        // A row of 17 characters a number; a point of 18 and its keys.
+        let mut block = Self {
+            samples: indices.len(),
+            csv: Vec::with_capacity(indices.len() * (18 * 3 * joints + 20)),
+            json: Vec::with_capacity(indices.len() * (19 * 3 * joints + 120)),
+            ranges: vec![JointRange::EMPTY; joints],
+        };
+        let (mut states, mut positions) = (vec![State::default(); joints], vec![0.0; joints]);
+        let mut spans = vec![(0, 0); 3 * joints];
+        let mut numbers = Numbers::default();
+        let grid = &trajectory.grid;
+        for k in indices {
+            let t = grid.instant(k);
+            for (j, ((profile, state), range)) in trajectory
+                .profiles
+                .iter()
+                .zip(&mut states)
+                .zip(&mut block.ranges)
+                .enumerate()
+            {
+                *state = profile.state(t);
+                check(trajectory, j, t, state)?;
+                positions[j] = state.position;
+                range.sample(state);
+            }
+            if let Some(check) = trajectory.path_check {
+                let deviation = check.deviation(t, &positions);
+                let tolerance = check.tolerance;
+                let slack = 1.0 + DEVIATION_SLACK;
+                if !(deviation.position <= tolerance.position * slack
+                    && deviation.orientation <= tolerance.orientation * slack)
+                {
+                    return Err(StreamError::OffPath {
+                        time: t,
+                        deviation,
+                        tolerance,
+                    });
+                }
+            }
+            let from_start = Duration::from_seconds(t - grid.start());
+            print_point(
+                &mut numbers,
+                k == 0,
+                from_start,
+                &states,
+                &mut spans,
+                &mut block.json,
+            );
+            print_row(
+                &mut numbers,
+                t,
+                &states,
+                &spans,
+                &block.json,
+                &mut block.csv,
+            );
+        }
+        Ok(block)
+    }
 }
 
 /// Joint `j`'s state at `t` against its limits.
@@ -135,127 +250,78 @@ fn check(trajectory: &Trajectory<'_>, j: usize, t: f64, state: &State) -> Result
     Ok(())
 }
 
-/// The two files' writers and the text gathered for each.
-struct Out<'w, C, J> {
-    csv: &'w mut C,
-    json: &'w mut J,
-    csv_text: Vec<u8>,
-    json_text: Vec<u8>,
-    /// Where each number of the point being written is in `json_text`: joint j's position,
-    /// velocity, acceleration at 3j, 3j + 1, 3j + 2.
-    spans: Vec<(usize, usize)>,
-    numbers: Numbers,
+/// A sample's JSON point (after a comma but for the `first`), each number printed once;
+/// `spans` gets where each is in `json`: joint j's position, velocity and acceleration at
+/// 3j, 3j + 1 and 3j + 2.
+#[inline]
+fn print_point(
+    numbers: &mut Numbers,
+    first: bool,
+    from_start: Duration,
+    states: &[State],
+    spans: &mut [(usize, usize)],
+    json: &mut Vec<u8>,
+) {
+    if !first {
+        json.push(b',');
+    }
+    // Literal keys, one number printer per quantity: a copy of known length each.
+    json.extend_from_slice(b"\n    {\"positions\":[");
+    print_numbers(numbers, states, 0, |s| s.position, spans, json);
+    json.extend_from_slice(b"],\"velocities\":[");
+    print_numbers(numbers, states, 1, |s| s.velocity, spans, json);
+    json.extend_from_slice(b"],\"accelerations\":[");
+    print_numbers(numbers, states, 2, |s| s.acceleration, spans, json);
+    json.extend_from_slice(b"],\"effort\":[],\"time_from_start\":{\"sec\":");
+    push_integer(from_start.sec, json);
+    json.extend_from_slice(b",\"nanosec\":");
+    push_integer(from_start.nanosec, json);
+    json.extend_from_slice(b"}}");
 }
 
-impl<'w, C: Write, J: Write> Out<'w, C, J> {
-    fn new(csv: &'w mut C, json: &'w mut J) -> Self {
-        Self {
-            csv,
-            json,
-            csv_text: Vec::with_capacity(2 * CHUNK),
-            json_text: Vec::with_capacity(2 * CHUNK),
-            spans: Vec::new(),
-            numbers: Numbers::default(),
+/// One quantity of every joint, comma-separated, into `json`; `spans[3j + quantity]` gets
+/// where joint j's is.
+#[inline]
+fn print_numbers(
+    numbers: &mut Numbers,
+    states: &[State],
+    quantity: usize,
+    value: impl Fn(&State) -> f64,
+    spans: &mut [(usize, usize)],
+    json: &mut Vec<u8>,
+) {
+    for (j, s) in states.iter().enumerate() {
+        if j > 0 {
+            json.push(b',');
         }
+        let from = json.len();
+        numbers.json(value(s), json);
+        spans[3 * j + quantity] = (from, json.len());
     }
+}
 
-    /// The CSV's header row; the JSON up to its first point.
-    fn header(&mut self, trajectory: &Trajectory<'_>) -> Result<(), StreamError> {
-        self.csv_text.extend_from_slice(b"time");
-        for name in trajectory.names {
-            for column in ["_q", "_qdot", "_qddot"] {
-                self.csv_text.push(b',');
-                self.csv_text.extend_from_slice(name.as_bytes());
-                self.csv_text.extend_from_slice(column.as_bytes());
-            }
-        }
-        self.csv_text.push(b'\n');
-        let header = Header {
-            stamp: Duration { sec: 0, nanosec: 0 },
-            frame_id: String::new(),
-        };
-        let json = &mut self.json_text;
-        json.extend_from_slice(b"{\n  \"header\": ");
-        serde_json::to_writer(&mut *json, &header).map_err(|e| to_json(e.into()))?;
-        json.extend_from_slice(b",\n  \"joint_names\": ");
-        serde_json::to_writer(&mut *json, trajectory.names).map_err(|e| to_json(e.into()))?;
-        json.extend_from_slice(b",\n  \"points\": [");
-        Ok(())
-    }
-
-    /// One sample: its JSON point (after a comma but for the `first`), each number printed
-    /// once, then its CSV row from the point's numbers.
-    #[inline]
-    fn sample(
-        &mut self,
-        first: bool,
-        t: f64,
-        from_start: Duration,
-        states: &[State],
-    ) -> Result<(), StreamError> {
-        let Self {
-            csv_text: csv,
-            json_text: json,
-            spans,
-            numbers,
-            ..
-        } = self;
-        spans.clear();
-        spans.resize(3 * states.len(), (0, 0));
-        json.extend_from_slice(if first { b"\n    {" } else { b",\n    {" });
-        for (quantity, key) in [
-            b"\"positions\":[".as_slice(),
-            b"],\"velocities\":[",
-            b"],\"accelerations\":[",
-        ]
-        .into_iter()
-        .enumerate()
+/// A sample's CSV row, its numbers' digits taken from the JSON point just printed.
+#[inline]
+fn print_row(
+    numbers: &mut Numbers,
+    t: f64,
+    states: &[State],
+    spans: &[(usize, usize)],
+    json: &[u8],
+    csv: &mut Vec<u8>,
+) {
+    numbers.plain(t, csv);
+    for (j, s) in states.iter().enumerate() {
+        for (quantity, value) in [s.position, s.velocity, s.acceleration]
+            .into_iter()
+            .enumerate()
         {
-            json.extend_from_slice(key);
-            for (j, s) in states.iter().enumerate() {
-                if j > 0 {
-                    json.push(b',');
-                }
-                let value = [s.position, s.velocity, s.acceleration][quantity];
-                let from = json.len();
-                numbers.json(value, json);
-                spans[3 * j + quantity] = (from, json.len());
-            }
+            let (from, to) = spans[3 * j + quantity];
+            csv.push(b',');
+            plain_from_json(value, &json[from..to], csv);
         }
-        json.extend_from_slice(b"],\"effort\":[],\"time_from_start\":{\"sec\":");
-        push_integer(from_start.sec, json);
-        json.extend_from_slice(b",\"nanosec\":");
-        push_integer(from_start.nanosec, json);
-        json.extend_from_slice(b"}}");
-        numbers.plain(t, csv);
-        for (j, s) in states.iter().enumerate() {
-            for (quantity, value) in [s.position, s.velocity, s.acceleration]
-                .into_iter()
-                .enumerate()
-            {
-                let (from, to) = spans[3 * j + quantity];
-                csv.push(b',');
-                plain_from_json(value, &json[from..to], csv);
-            }
-        }
-        csv.push(b'\n');
-        if csv.len() >= CHUNK {
-            self.csv.write_all(csv).map_err(to_csv)?;
-            csv.clear();
-        }
-        if json.len() >= CHUNK {
-            self.json.write_all(json).map_err(to_json)?;
-            json.clear();
-        }
-        Ok(())
     }
-
-    /// The JSON's end, and everything not yet written.
-    fn finish(mut self) -> Result<(), StreamError> {
-        self.json_text.extend_from_slice(b"\n  ]\n}\n");
-        self.csv.write_all(&self.csv_text).map_err(to_csv)?;
-        self.json.write_all(&self.json_text).map_err(to_json)
-    }
+    csv.push(b'\n');
 }
 
 fn to_csv(source: io::Error) -> StreamError {
@@ -435,11 +501,13 @@ mod tests {
             velocity_limits: &[],
             acceleration_limits: &[],
             path_check: None,
-            grid: SampleGrid::new(0.0, 1.0, 7.0).unwrap(),
+            // 1,000 samples: eight blocks, printed on several threads.
+            grid: SampleGrid::new(0.0, 1.0, 999.0).unwrap(),
         };
         let (mut csv, mut json) = (Vec::new(), Vec::new());
-        let summary = stream_trajectory(&trajectory, &mut csv, &mut json, || {}).unwrap();
-        assert_eq!(summary.samples, 8);
+        let mut ticks = 0;
+        let summary = stream_trajectory(&trajectory, &mut csv, &mut json, || ticks += 1).unwrap();
+        assert_eq!((summary.samples, ticks), (1000, 1000));
         let mut expected_csv =
             "time,a_q,a_qdot,a_qddot,b_q,b_qdot,b_qddot,c_q,c_qdot,c_qddot\n".to_owned();
         let mut expected_json = "{\n  \"header\": {\"stamp\":{\"sec\":0,\"nanosec\":0},\"frame_id\":\"\"},\n  \"joint_names\": [\"a\",\"b\",\"c\"],\n  \"points\": [".to_owned();
@@ -480,6 +548,47 @@ mod tests {
         assert!(
             expected_csv.contains(",100000000000000000000,")
                 && expected_csv.contains(",0.0000003,")
+        );
+    }
+
+    /// The sample refused is the first past a limit, in whichever block it falls, and
+    /// nothing from it on is written.
+    #[test]
+    fn the_first_bad_sample_is_refused() {
+        use knotpath::profiles::Polynomial;
+
+        let joints: Vec<Box<dyn Profile + Send + Sync>> = vec![Box::new(
+            Polynomial::rest_to_rest_cubic(0.0, 1.0, 0.0, 1.0).unwrap(),
+        )];
+        let profiles = knotpath::profiles::Trajectory::new(joints).unwrap();
+        let names = ["a".to_owned()];
+        // The cubic's velocity 6t(1 − t) passes 1.4 first at t = (1 − √(1 − 4·1.4/6))/2.
+        let grid = SampleGrid::new(0.0, 1.0, 2000.0).unwrap();
+        let first = grid
+            .instants()
+            .position(|t| profiles[0].state(t).velocity > 1.4)
+            .unwrap();
+        assert!(first > 2 * BLOCK, "{first}");
+        let trajectory = Trajectory {
+            names: &names,
+            profiles: &profiles,
+            limits: &[],
+            velocity_limits: &[1.4],
+            acceleration_limits: &[],
+            path_check: None,
+            grid,
+        };
+        let (mut csv, mut json) = (Vec::new(), Vec::new());
+        match stream_trajectory(&trajectory, &mut csv, &mut json, || {}) {
+            Err(StreamError::RateLimit { joint: 0, time, .. }) => {
+                assert_eq!(time, grid.instant(first));
+            }
+            other => panic!("{other:?}"),
+        }
+        let rows = String::from_utf8(csv).unwrap().lines().count() - 1;
+        assert!(
+            rows <= first,
+            "{rows} rows written, the first refused is {first}"
         );
     }
 }

@@ -86,7 +86,12 @@ pub(crate) fn push_integer(n: impl itoa::Integer, out: &mut Vec<u8>) {
 /// out as Rust's `{}` prints the same digits: no `.0` after an integer, no exponent.
 #[inline]
 fn push_plain(shortest: &[u8], out: &mut Vec<u8>) {
-    let Some(e) = shortest.iter().rposition(|&b| b == b'e') else {
+    // Żmij's exponent has a sign and one to three digits: its `e` is 3 to 5 from the end.
+    let n = shortest.len();
+    let Some(e) = (3..=5)
+        .filter_map(|back| n.checked_sub(back))
+        .find(|&i| shortest[i] == b'e')
+    else {
         out.extend_from_slice(shortest.strip_suffix(b".0").unwrap_or(shortest));
         return;
     };
