@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+use crate::batch::plan_jobs;
 use crate::build::build;
 use crate::error::CliError;
 use crate::examples::{SHIPPED, find};
@@ -26,7 +27,7 @@ pub const DEFAULT_OUT_ROOT: &str = "knotpath-out";
 const EXIT_CODES: &str = "\
 Exit codes: 0 success; 2 bad command line; 3 job unreadable or invalid (syntax, fields, \
 values, an unreachable path); 4 the planner could not meet the job; 5 outputs could not be \
-written. The job format: docs/cli.md.";
+written. With several jobs, the highest of theirs. The job format: docs/cli.md.";
 
 /// Plans robot-manipulator trajectories from TOML job files.
 #[derive(Debug, Parser)]
@@ -40,19 +41,22 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Plan a job: print the report and write the trajectory (CSV, ROS-shaped JSON), the
-    /// knot table (CSV) and the report, all or none.
+    /// Plan jobs: for each, print the report and write the trajectory (CSV, ROS-shaped
+    /// JSON), the knot table (CSV) and the report, all or none. Several jobs are planned in
+    /// parallel, each into its own directory, their reports printed in the order given.
     #[command(after_help = EXIT_CODES)]
     Plan {
-        /// The job file (TOML).
-        job: PathBuf,
-        /// The output directory [default: knotpath-out/<job name>].
+        /// The job files (TOML), one or more.
+        #[arg(required = true)]
+        jobs: Vec<PathBuf>,
+        /// The output directory [default: knotpath-out/<job name>]. With several jobs, the
+        /// directory each job's goes under, as <out>/<job name> [default: knotpath-out].
         // The help text is the doc comment as written; `<job name>` is not HTML.
         #[allow(rustdoc::invalid_html_tags)]
         #[arg(long, short)]
         out: Option<PathBuf>,
-        /// Never draw progress (it is drawn only on a terminal, and only when a stage takes
-        /// longer than a moment).
+        /// Never draw progress (it is drawn only on a terminal, only when a stage takes
+        /// longer than a moment, and never with several jobs).
         #[arg(long)]
         no_progress: bool,
     },
@@ -74,36 +78,53 @@ pub enum Command {
 #[must_use]
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(&cli) {
-        Ok(out) => {
-            print!("{out}");
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::from(e.exit_code())
-        }
-    }
+    let code = run(&cli, &mut std::io::stdout().lock(), &mut std::io::stderr());
+    ExitCode::from(code)
 }
 
-/// Runs a parsed command; returns what it prints on success.
-///
-/// # Errors
-/// [`CliError`], whose [`exit_code`](CliError::exit_code) the process exits with.
-pub fn run(cli: &Cli) -> Result<String, CliError> {
-    match &cli.command {
+/// Runs a parsed command: prints what it prints to `stdout` and each error, as
+/// `error: …`, to `stderr`, and returns the exit code (0, or the
+/// [`exit_code`](CliError::exit_code) of the error; with several jobs, the highest of
+/// theirs).
+pub fn run(cli: &Cli, stdout: &mut dyn std::io::Write, stderr: &mut dyn std::io::Write) -> u8 {
+    let result = match &cli.command {
         Command::Plan {
-            job,
+            jobs,
             out,
             no_progress,
-        } => plan_command(job, out.as_deref(), !no_progress && progress::enabled()),
+        } => match jobs.as_slice() {
+            [job] => plan_command(job, out.as_deref(), !no_progress && progress::enabled()),
+            _ => return plan_jobs(jobs, out.as_deref(), stdout, stderr),
+        },
         Command::Check { job } => check_command(job),
         Command::Examples { name } => examples_command(name.as_deref()),
+    };
+    print(result, stdout, stderr)
+}
+
+/// Prints a command's (or a job's) outcome; returns its exit code. A closed output is no
+/// reason to fail what was done.
+pub(crate) fn print(
+    result: Result<String, CliError>,
+    stdout: &mut dyn std::io::Write,
+    stderr: &mut dyn std::io::Write,
+) -> u8 {
+    match result {
+        Ok(out) => {
+            let _ = stdout
+                .write_all(out.as_bytes())
+                .and_then(|()| stdout.flush());
+            0
+        }
+        Err(e) => {
+            let _ = writeln!(stderr, "error: {e}").and_then(|()| stderr.flush());
+            e.exit_code()
+        }
     }
 }
 
 /// Reads, parses and builds a job.
-fn load(path: &Path) -> Result<Request, CliError> {
+pub(crate) fn load(path: &Path) -> Result<Request, CliError> {
     let text = std::fs::read_to_string(path).map_err(|source| CliError::Read {
         path: path.to_path_buf(),
         source,
@@ -195,10 +216,21 @@ fn plan_command(path: &Path, out: Option<&Path>, show: bool) -> Result<String, C
         || Path::new(DEFAULT_OUT_ROOT).join(&request.name),
         Path::to_path_buf,
     );
+    plan_into(request, path, &dir, show)
+}
+
+/// Plans a built request and writes its outputs into `dir`, all or none; returns what
+/// `plan` prints for it.
+pub(crate) fn plan_into(
+    request: Request,
+    path: &Path,
+    dir: &Path,
+    show: bool,
+) -> Result<String, CliError> {
     let job = plan_request(request, path, show)?;
     let write = |(path, source)| CliError::Write { path, source };
-    let mut staging = Staging::begin(&dir, &OUTPUT_FILES).map_err(write)?;
-    let rendered = render(&job, path, &dir, show, |name| staging.create(name))?;
+    let mut staging = Staging::begin(dir, &OUTPUT_FILES).map_err(write)?;
+    let rendered = render(&job, path, dir, show, |name| staging.create(name))?;
     Stage::spin("writing", show, || staging.commit()).map_err(write)?;
     let mut printed = rendered.report;
     let _ = writeln!(

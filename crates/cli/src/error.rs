@@ -60,6 +60,18 @@ pub enum CliError {
         /// The I/O error.
         source: io::Error,
     },
+    /// Two jobs of one `plan` would write into the same directory.
+    #[error(
+        "{first} and {second} would both write into {dir}: with several jobs each is written to <out>/<job name>; give them different names (`name = ...`)"
+    )]
+    SameOutput {
+        /// The first job file.
+        first: PathBuf,
+        /// The later one.
+        second: PathBuf,
+        /// Their directory.
+        dir: PathBuf,
+    },
     /// No shipped job has the name.
     #[error("no shipped job is named {name:?}; `knotpath examples` lists them")]
     UnknownExample {
@@ -74,7 +86,7 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             Self::Read { .. } | Self::Parse { .. } | Self::Field { .. } => EXIT_INVALID_JOB,
-            Self::UnknownExample { .. } => EXIT_USAGE,
+            Self::UnknownExample { .. } | Self::SameOutput { .. } => EXIT_USAGE,
             Self::Plan { .. } => EXIT_PLAN_FAILED,
             Self::Write { .. } => EXIT_WRITE_FAILED,
         }

@@ -8,6 +8,8 @@
 //!   time law, tolerances, spline method, optional motors and the output rate), runs the
 //!   planner, prints the report and writes `trajectory.csv`, `trajectory.json` (shaped like a
 //!   ROS `trajectory_msgs/JointTrajectory`), `knots.csv` and `report.txt`, all or none.
+//!   `knotpath plan A.toml B.toml … [--out ROOT]` plans several jobs in parallel, each into
+//!   `ROOT/<job name>`, their reports printed in the order given.
 //! - `knotpath check JOB.toml` validates a job without planning it.
 //! - `knotpath examples [NAME]` lists the shipped jobs, or prints one.
 //!
@@ -36,6 +38,7 @@
 //! ```
 
 pub mod arm;
+mod batch;
 pub mod build;
 mod command;
 pub mod error;
