@@ -36,6 +36,16 @@ fn benches(c: &mut Criterion) {
             });
         }
     }
+    // Where the time goes: the same request with the dense check at its enforced minimum
+    // of 16 instants per interval instead of 64 (a different result, for comparison only).
+    let sparse = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
+        .settings(thesis_settings())
+        .spline(SplineChoice::Reference)
+        .end_states(EndStates::Path)
+        .check_samples(knotpath::pipeline::MIN_ENFORCED_CHECK_SAMPLES);
+    c.bench_function("thesis case, Reference, Enforce, 16 check samples", |b| {
+        b.iter(|| black_box(&sparse).plan());
+    });
     let timed = Pipeline::new(&arm, THESIS_CONFIGURATION, &path, THESIS_TOLERANCES)
         .settings(thesis_settings())
         .time_scaling(TimingOptions::default());
