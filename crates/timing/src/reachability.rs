@@ -11,7 +11,7 @@ use crate::bound::Bound;
 use crate::error::TimingError;
 use crate::options::Discretization;
 use crate::path::GridPath;
-use crate::stage::{Band, Stage, Tag, bound_x};
+use crate::stage::{Band, Limit, Stage, Tag, bound_x};
 
 /// Per joint velocity and acceleration limits and the extra speed limits, with the scale
 /// κᵢ ≤ 1 that the refinement applies at each grid point.
@@ -62,7 +62,7 @@ fn speed_bound(path: &GridPath, limits: &Limits<'_>, i: usize) -> (f64, Tag) {
 struct StageLimits {
     /// Bands per stage.
     per_stage: usize,
-    bands: Vec<Band>,
+    bands: Vec<Limit>,
     /// What each band of a stage stands for.
     tags: Vec<Tag>,
     /// Per stage, the least and the largest x and what sets them.
@@ -104,9 +104,9 @@ impl StageLimits {
                     let band = if alpha == 0.0 {
                         let tag = Tag::Limit(Bound::Acceleration { joint });
                         bound_x(b, -lim, lim, tag, &mut lo, &mut hi);
-                        Band::NONE
+                        Limit::NONE
                     } else {
-                        Band::symmetric(alpha, b, lim)
+                        Limit::new(alpha, b, lim)
                     };
                     bands.push(band);
                 }

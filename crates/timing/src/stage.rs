@@ -26,8 +26,7 @@ pub(crate) enum Tag {
 }
 
 /// The two lines of a constraint lo ≤ α·u + β·x ≤ hi with α ≠ 0: u ≥ `lower` + `slope`·x and
-/// u ≤ `upper` + `slope`·x. A constraint with α = 0 bounds x alone and is [`Band::NONE`]
-/// here, its bound on x kept apart.
+/// u ≤ `upper` + `slope`·x (the next set's).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Band {
     pub lower: f64,
@@ -36,13 +35,6 @@ pub(crate) struct Band {
 }
 
 impl Band {
-    /// No constraint on u (its slope NaN): never an active line, nor counted as one.
-    pub const NONE: Self = Self {
-        lower: f64::NEG_INFINITY,
-        upper: f64::INFINITY,
-        slope: f64::NAN,
-    };
-
     /// lo ≤ α·u + β·x ≤ hi, α ≠ 0.
     #[inline]
     pub fn new(alpha: f64, beta: f64, lo: f64, hi: f64) -> Self {
@@ -53,16 +45,41 @@ impl Band {
             slope: -beta / alpha,
         }
     }
+}
 
-    /// −lim ≤ α·u + β·x ≤ lim, α ≠ 0: [`Band::new`] with one division fewer (the offsets
-    /// are ∓lim/|α| exactly, division being symmetric in sign).
+/// A limit's band, −lim ≤ α·u + β·x ≤ lim with α ≠ 0: u within `width` of `slope`·x. The
+/// offsets of its lines are ∓lim/|α| exactly ([`Band::new`]'s, division being symmetric in
+/// sign). A constraint with α = 0 bounds x alone and is [`Limit::NONE`] here, its bound on x
+/// kept apart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Limit {
+    pub width: f64,
+    pub slope: f64,
+}
+
+impl Limit {
+    /// No constraint on u (its slope NaN): never an active line, nor counted as one.
+    pub const NONE: Self = Self {
+        width: f64::INFINITY,
+        slope: f64::NAN,
+    };
+
+    /// −lim ≤ α·u + β·x ≤ lim, α ≠ 0.
     #[inline]
-    pub fn symmetric(alpha: f64, beta: f64, lim: f64) -> Self {
-        let w = lim / alpha.abs();
+    pub fn new(alpha: f64, beta: f64, lim: f64) -> Self {
         Self {
-            lower: -w,
-            upper: w,
+            width: lim / alpha.abs(),
             slope: -beta / alpha,
+        }
+    }
+
+    /// As a [`Band`].
+    #[inline]
+    fn band(self) -> Band {
+        Band {
+            lower: -self.width,
+            upper: self.width,
+            slope: self.slope,
         }
     }
 
@@ -116,7 +133,7 @@ struct Line {
 /// next set's band and the bounds on x alone.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Stage<'a> {
-    pub limits: &'a [Band],
+    pub limits: &'a [Limit],
     pub tags: &'a [Tag],
     /// x + 2Δu inside the next set.
     pub next: Band,
@@ -169,10 +186,10 @@ impl Stage<'_> {
 
     /// Band k in order, the next set's last, and what it stands for.
     #[inline]
-    fn band(&self, k: usize) -> (&Band, Tag) {
+    fn band(&self, k: usize) -> (Band, Tag) {
         match self.limits.get(k) {
-            Some(band) => (band, self.tags[k]),
-            None => (&self.next, Tag::Next),
+            Some(limit) => (limit.band(), self.tags[k]),
+            None => (self.next, Tag::Next),
         }
     }
 
@@ -182,7 +199,7 @@ impl Stage<'_> {
     fn active(&self, x: f64) -> Option<(Line, Line, f64)> {
         let (mut lower, mut lo) = (usize::MAX, f64::NEG_INFINITY);
         let (mut upper, mut hi) = (usize::MAX, f64::INFINITY);
-        let mut keep = |k: usize, band: &Band| {
+        let mut keep = |k: usize, band: Band| {
             let dx = band.slope * x;
             let (v, w) = (band.lower + dx, band.upper + dx);
             if v > lo {
@@ -192,10 +209,10 @@ impl Stage<'_> {
                 (hi, upper) = (w, k);
             }
         };
-        for (k, band) in self.limits.iter().enumerate() {
-            keep(k, band);
+        for (k, limit) in self.limits.iter().enumerate() {
+            keep(k, limit.band());
         }
-        keep(self.limits.len(), &self.next);
+        keep(self.limits.len(), self.next);
         if lower == usize::MAX || upper == usize::MAX {
             return None;
         }
@@ -255,16 +272,16 @@ impl Stage<'_> {
     /// one point (braking into the end at the acceleration limit is that limit's doing).
     pub fn largest_u(&self, x: f64) -> (f64, Tag) {
         let (mut hi, mut upper) = (f64::INFINITY, usize::MAX);
-        let mut keep = |k: usize, band: &Band| {
+        let mut keep = |k: usize, band: Band| {
             let u = band.upper + band.slope * x;
             if u < hi {
                 (hi, upper) = (u, k);
             }
         };
-        for (k, band) in self.limits.iter().enumerate() {
-            keep(k, band);
+        for (k, limit) in self.limits.iter().enumerate() {
+            keep(k, limit.band());
         }
-        keep(self.limits.len(), &self.next);
+        keep(self.limits.len(), self.next);
         let hi_tag = if upper == usize::MAX {
             Tag::Next
         } else {
@@ -278,8 +295,9 @@ impl Stage<'_> {
             self.limits
                 .iter()
                 .zip(self.tags)
-                .find(|(band, tag)| {
-                    **tag != Tag::Next && (side(band) + band.slope * x - hi).abs() <= near
+                .find(|(limit, tag)| {
+                    let band = limit.band();
+                    **tag != Tag::Next && (side(&band) + band.slope * x - hi).abs() <= near
                 })
                 .map(|(_, &tag)| tag)
         };
@@ -294,7 +312,8 @@ impl Stage<'_> {
     pub fn least_u(&self, x: f64) -> f64 {
         self.limits
             .iter()
-            .chain(std::slice::from_ref(&self.next))
+            .map(|l| l.band())
+            .chain([self.next])
             .map(|b| b.lower + b.slope * x)
             .fold(f64::NEG_INFINITY, f64::max)
     }
@@ -333,10 +352,7 @@ mod tests {
     #[test]
     fn the_feasible_speeds_match_a_brute_force_search() {
         // Two joints' acceleration limits and a next-stage set, hand-made.
-        let limits = [
-            Band::symmetric(0.8, 1.5, 2.0),
-            Band::symmetric(-0.3, -0.7, 1.0),
-        ];
+        let limits = [Limit::new(0.8, 1.5, 2.0), Limit::new(-0.3, -0.7, 1.0)];
         let stage = Stage {
             limits: &limits,
             tags: &[ACC0, ACC1],
@@ -353,7 +369,7 @@ mod tests {
 
     #[test]
     fn crossing_limits_leave_no_speed() {
-        let limits = [Band::symmetric(1.0, 1.0, 1.0)];
+        let limits = [Limit::new(1.0, 1.0, 1.0)];
         // x + 2Δu must reach 5 with Δ = 0.01: u ≥ (5 − x)/0.02 while u ≤ 1 − x.
         let stage = Stage {
             limits: &limits,
@@ -371,11 +387,11 @@ mod tests {
     }
 
     #[test]
-    fn a_band_is_its_constraint() {
+    fn a_limit_is_its_band() {
         // −2 ≤ −0.5u + 3x ≤ 2: u between (3x − 2)/0.5 and (3x + 2)/0.5.
-        let band = Band::symmetric(-0.5, 3.0, 2.0);
-        assert_eq!(band, Band::new(-0.5, 3.0, -2.0, 2.0));
-        assert_eq!((band.lower, band.upper, band.slope), (-4.0, 4.0, 6.0));
-        assert!(!Band::NONE.is_line());
+        let limit = Limit::new(-0.5, 3.0, 2.0);
+        assert_eq!(limit.band(), Band::new(-0.5, 3.0, -2.0, 2.0));
+        assert_eq!((limit.width, limit.slope), (4.0, 6.0));
+        assert!(!Limit::NONE.is_line());
     }
 }
