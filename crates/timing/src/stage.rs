@@ -121,14 +121,6 @@ fn larger(a: f64, b: f64) -> f64 {
     if b > a || a.is_nan() { b } else { a }
 }
 
-/// One line of a stage, resolved: u ≥ c + d·x or u ≤ c + d·x, and what it stands for.
-#[derive(Debug, Clone, Copy)]
-struct Line {
-    c: f64,
-    d: f64,
-    tag: Tag,
-}
-
 /// The constraints of one stage: its limit bands (`limits[k]` standing for `tags[k]`), the
 /// next set's band and the bounds on x alone.
 #[derive(Debug, Clone, Copy)]
@@ -184,85 +176,92 @@ impl Stage<'_> {
         })
     }
 
-    /// Band k in order, the next set's last, and what it stands for.
+    /// Band k in order, the next set's last.
     #[inline]
-    fn band(&self, k: usize) -> (Band, Tag) {
-        match self.limits.get(k) {
-            Some(limit) => (limit.band(), self.tags[k]),
-            None => (self.next, Tag::Next),
+    fn band(&self, k: usize) -> Band {
+        self.limits.get(k).map_or(self.next, |limit| limit.band())
+    }
+
+    /// What band k stands for.
+    #[inline]
+    fn tag(&self, k: usize) -> Tag {
+        self.tags.get(k).copied().unwrap_or(Tag::Next)
+    }
+
+    /// The limit of the pair of bands (p, q), where one of them is a limit: the other may be
+    /// the next set.
+    #[inline]
+    fn pair_tag(&self, (p, q): (usize, usize)) -> Tag {
+        match self.tag(p) {
+            Tag::Next => self.tag(q),
+            limit => limit,
         }
     }
 
-    /// The active lower and upper lines at x (the first of equals) and g(x); `None` when no
-    /// line is active (x not finite).
+    /// The bands of the active lower and upper lines at x (the first of equals) and g(x);
+    /// `None` when no line is active (x not finite).
     #[inline]
-    fn active(&self, x: f64) -> Option<(Line, Line, f64)> {
+    fn active(&self, x: f64) -> Option<(usize, usize, f64)> {
         let (mut lower, mut lo) = (usize::MAX, f64::NEG_INFINITY);
         let (mut upper, mut hi) = (usize::MAX, f64::INFINITY);
-        let mut keep = |k: usize, band: Band| {
-            let dx = band.slope * x;
-            let (v, w) = (band.lower + dx, band.upper + dx);
+        for (k, limit) in self.limits.iter().enumerate() {
+            let dx = limit.slope * x;
+            // −w + dx, exactly.
+            let (v, w) = (dx - limit.width, limit.width + dx);
             if v > lo {
                 (lo, lower) = (v, k);
             }
             if w < hi {
                 (hi, upper) = (w, k);
             }
-        };
-        for (k, limit) in self.limits.iter().enumerate() {
-            keep(k, limit.band());
         }
-        keep(self.limits.len(), self.next);
-        if lower == usize::MAX || upper == usize::MAX {
-            return None;
+        let dx = self.next.slope * x;
+        let (v, w) = (self.next.lower + dx, self.next.upper + dx);
+        if v > lo {
+            (lo, lower) = (v, self.limits.len());
         }
-        let ((p, p_tag), (q, q_tag)) = (self.band(lower), self.band(upper));
-        Some((
-            Line {
-                c: p.lower,
-                d: p.slope,
-                tag: p_tag,
-            },
-            Line {
-                c: q.upper,
-                d: q.slope,
-                tag: q_tag,
-            },
-            lo - hi,
-        ))
+        if w < hi {
+            (hi, upper) = (w, self.limits.len());
+        }
+        (lower != usize::MAX && upper != usize::MAX).then_some((lower, upper, lo - hi))
     }
 
     /// From `x` (the range's top when `down`, its bottom otherwise) to the nearest x where
-    /// g ≤ 0 in at most `steps` steps, and what bounds it there.
-    fn walk(&self, mut x: f64, mut tag: Tag, down: bool, steps: usize) -> Result<(f64, Tag), Tag> {
+    /// g ≤ 0 in at most `steps` steps, and what bounds it there (`tag` where it does not
+    /// move).
+    fn walk(&self, mut x: f64, tag: Tag, down: bool, steps: usize) -> Result<(f64, Tag), Tag> {
+        let mut pair = None;
+        let at = |x: f64, pair: Option<(usize, usize)>| (x, pair.map_or(tag, |p| self.pair_tag(p)));
         for _ in 0..=steps {
-            let Some((p, q, g)) = self.active(x) else {
-                return Ok((x, tag));
+            let Some((k_p, k_q, g)) = self.active(x) else {
+                return Ok(at(x, pair));
             };
+            let (p, q) = (self.band(k_p), self.band(k_q));
+            let (p_c, q_c) = (p.lower, q.upper);
             let scale = larger(
-                larger(p.c.abs(), q.c.abs()),
-                larger((p.d * x).abs(), (q.d * x).abs()),
+                larger(p_c.abs(), q_c.abs()),
+                larger((p.slope * x).abs(), (q.slope * x).abs()),
             );
             if g <= COLLAPSE * scale {
-                return Ok((x, tag));
+                return Ok(at(x, pair));
             }
             // g rises with slope dₚ − f_q along the pair; it must fall towards the root.
-            let slope = p.d - q.d;
+            let slope = p.slope - q.slope;
             if (down && slope <= 0.0) || (!down && slope >= 0.0) {
-                return Err(pair_tag(p.tag, q.tag));
+                return Err(self.pair_tag((k_p, k_q)));
             }
-            let next = (q.c - p.c) / slope;
+            let next = (q_c - p_c) / slope;
             if (down && next >= x) || (!down && next <= x) {
                 // Rounding: no progress is possible.
-                return Ok((x, tag));
+                return Ok(at(x, pair));
             }
             x = next;
-            tag = pair_tag(p.tag, q.tag);
+            pair = Some((k_p, k_q));
             if (down && x < self.x_lo.0) || (!down && x > self.x_hi.0) {
-                return Err(tag);
+                return Err(self.pair_tag((k_p, k_q)));
             }
         }
-        Ok((x, tag))
+        Ok(at(x, pair))
     }
 
     /// The largest u at `x` and the constraint that names it.
@@ -282,11 +281,7 @@ impl Stage<'_> {
             keep(k, limit.band());
         }
         keep(self.limits.len(), self.next);
-        let hi_tag = if upper == usize::MAX {
-            Tag::Next
-        } else {
-            self.band(upper).1
-        };
+        let hi_tag = self.tag(upper);
         if hi_tag != Tag::Next {
             return (hi, hi_tag);
         }
@@ -316,14 +311,6 @@ impl Stage<'_> {
             .chain([self.next])
             .map(|b| b.lower + b.slope * x)
             .fold(f64::NEG_INFINITY, f64::max)
-    }
-}
-
-/// The limit of a pair, where one of them is a limit: the other may be the next stage.
-fn pair_tag(p: Tag, q: Tag) -> Tag {
-    match (p, q) {
-        (Tag::Limit(_), _) => p,
-        (Tag::Next, _) => q,
     }
 }
 
