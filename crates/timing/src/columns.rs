@@ -1,10 +1,102 @@
-//! [`Columns`]: the path's derivatives with respect to s at a list of path parameters, joint
-//! by joint, sampled with one [`Profile::sample_states`] call per joint ([`sample`]).
+//! The path's derivatives with respect to s at a list of path parameters, sampled joint by
+//! joint with [`Profile::sample_states`], a [`Chunk`] at a time ([`sample_chunks`]), or kept
+//! whole ([`Columns`]).
 
 use knotpath_profiles::{Profile, State, Trajectory};
 
 use crate::error::TimingError;
 use crate::path::time_at;
+
+/// Instants sampled at a time (their states stay in the first-level cache).
+pub(crate) const CHUNK: usize = 256;
+
+/// One joint's (q′, q″, q‴) = (L·Q̇, L²·Q̈, L³·Q⃛) at up to [`CHUNK`] consecutive instants,
+/// and the first of them whose state (q = Q included) is not finite.
+pub(crate) struct Chunk {
+    pub d1: [f64; CHUNK],
+    pub d2: [f64; CHUNK],
+    pub d3: [f64; CHUNK],
+    /// Instants in the chunk.
+    pub len: usize,
+    pub non_finite: Option<usize>,
+}
+
+impl Chunk {
+    /// The chunk's q′, q″ and q‴.
+    #[inline]
+    pub fn derivatives(&self) -> [&[f64]; 3] {
+        [
+            &self.d1[..self.len],
+            &self.d2[..self.len],
+            &self.d3[..self.len],
+        ]
+    }
+}
+
+/// Samples every joint of `path` (its span `(start, span)` on its own clock) at the path
+/// parameters `s`, joint after joint, [`CHUNK`] instants at a time (one
+/// [`Profile::sample_states`] call each), handing `each(joint, first instant, chunk)` the
+/// derivatives there. Returns the first (instant, joint), in instant order, whose state is
+/// not finite.
+pub(crate) fn sample_chunks<P: Profile>(
+    path: &Trajectory<P>,
+    (start, span): (f64, f64),
+    s: &[f64],
+    mut each: impl FnMut(usize, usize, &Chunk),
+) -> Option<(usize, usize)> {
+    let (l1, l2) = (span, span * span);
+    let l3 = l2 * span;
+    let mut taus = [0.0; CHUNK];
+    let mut states = [State::default(); CHUNK];
+    let mut chunk = Chunk {
+        d1: [0.0; CHUNK],
+        d2: [0.0; CHUNK],
+        d3: [0.0; CHUNK],
+        len: 0,
+        non_finite: None,
+    };
+    let mut first: Option<(usize, usize)> = None;
+    for (joint, profile) in path.iter().enumerate() {
+        for (c, part) in s.chunks(CHUNK).enumerate() {
+            let len = part.len();
+            for (tau, &s) in taus.iter_mut().zip(part) {
+                *tau = time_at(start, span, s);
+            }
+            profile.sample_states(&taus[..len], &mut states[..len]);
+            // 0·x is ±0 for a finite x and NaN otherwise: sums of them, lane by lane, say
+            // whether every value is finite.
+            let mut finite = [0.0_f64; 4];
+            let slots = chunk.d1.iter_mut().zip(&mut chunk.d2).zip(&mut chunk.d3);
+            for (((d1, d2), d3), q) in slots.zip(&states[..len]) {
+                (*d1, *d2, *d3) = (q.velocity * l1, q.acceleration * l2, q.jerk * l3);
+                for (lane, x) in finite.iter_mut().zip([q.position, *d1, *d2, *d3]) {
+                    *lane += 0.0 * x;
+                }
+            }
+            chunk.len = len;
+            chunk.non_finite = None;
+            if finite != [0.0; 4] {
+                chunk.non_finite = (0..len).find(|&k| {
+                    let q = State {
+                        position: states[k].position,
+                        velocity: chunk.d1[k],
+                        acceleration: chunk.d2[k],
+                        jerk: chunk.d3[k],
+                    };
+                    finite_at(&[q], 0.0, 0.0).is_err()
+                });
+            }
+            if let Some(k) = chunk.non_finite {
+                let at = c * CHUNK + k;
+                if first.is_none_or(|(n, _)| at < n) {
+                    first = Some((at, joint));
+                }
+            }
+            each(joint, c * CHUNK, &chunk);
+        }
+    }
+    first
+}
 
 /// q′, q″ and q‴ of every joint at every instant of a list, joint by joint: joint j's at
 /// instant k at `j * len + k`.
@@ -18,6 +110,29 @@ pub(crate) struct Columns {
 }
 
 impl Columns {
+    /// Every joint of `path` at the path parameters `s` ([`sample_chunks`]), and the first
+    /// (instant, joint) whose state is not finite.
+    pub fn sample<P: Profile>(
+        path: &Trajectory<P>,
+        span: (f64, f64),
+        s: &[f64],
+    ) -> (Self, Option<(usize, usize)>) {
+        let size = s.len() * path.len();
+        let mut columns = Self {
+            len: s.len(),
+            d1: Vec::with_capacity(size),
+            d2: Vec::with_capacity(size),
+            d3: Vec::with_capacity(size),
+        };
+        let non_finite = sample_chunks(path, span, s, |_, _, chunk| {
+            let [d1, d2, d3] = chunk.derivatives();
+            columns.d1.extend_from_slice(d1);
+            columns.d2.extend_from_slice(d2);
+            columns.d3.extend_from_slice(d3);
+        });
+        (columns, non_finite)
+    }
+
     /// Joint j's q′, q″ and q‴ at every instant.
     #[inline]
     pub fn joint(&self, joint: usize) -> [&[f64]; 3] {
@@ -40,57 +155,6 @@ impl Columns {
             jerk: self.d3[at],
         }
     }
-}
-
-/// Samples every joint of `path` at each path parameter of `s`, one joint at a time (one
-/// [`Profile::sample_states`] call each): the derivatives with respect to s,
-/// (q′, q″, q‴) = (L·Q̇, L²·Q̈, L³·Q⃛), and the first (instant, joint), in instant order,
-/// whose state (q = Q included) is not finite.
-pub(crate) fn sample<P: Profile>(
-    path: &Trajectory<P>,
-    (start, span): (f64, f64),
-    s: &[f64],
-) -> (Columns, Option<(usize, usize)>) {
-    let taus: Vec<f64> = s.iter().map(|&s| time_at(start, span, s)).collect();
-    let mut column = vec![State::default(); s.len()];
-    let (l1, l2) = (span, span * span);
-    let l3 = l2 * span;
-    let size = s.len() * path.len();
-    let mut columns = Columns {
-        len: s.len(),
-        d1: Vec::with_capacity(size),
-        d2: Vec::with_capacity(size),
-        d3: Vec::with_capacity(size),
-    };
-    let mut non_finite: Option<(usize, usize)> = None;
-    for (joint, profile) in path.iter().enumerate() {
-        profile.sample_states(&taus, &mut column);
-        columns.d1.extend(column.iter().map(|q| q.velocity * l1));
-        columns
-            .d2
-            .extend(column.iter().map(|q| q.acceleration * l2));
-        columns.d3.extend(column.iter().map(|q| q.jerk * l3));
-        // 0·x is ±0 for a finite x and NaN otherwise: sums of them, lane by lane, say whether
-        // every value is finite.
-        let [d1, d2, d3] = columns.joint(joint);
-        let mut finite = [0.0_f64; 4];
-        for (((q, &v), &a), &j) in column.iter().zip(d1).zip(d2).zip(d3) {
-            for (lane, x) in finite.iter_mut().zip([q.position, v, a, j]) {
-                *lane += 0.0 * x;
-            }
-        }
-        if finite != [0.0; 4] {
-            let state = |k: usize| State {
-                position: column[k].position,
-                ..columns.state(joint, k)
-            };
-            let first = (0..s.len()).find(|&k| finite_at(&[state(k)], 0.0, 0.0).is_err());
-            if let Some(k) = first.filter(|&k| non_finite.is_none_or(|(at, _)| k < at)) {
-                non_finite = Some((k, joint));
-            }
-        }
-    }
-    (columns, non_finite)
 }
 
 /// The error for the first joint of `states` (one instant's, at path parameter `s` and time

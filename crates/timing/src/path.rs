@@ -3,7 +3,7 @@
 
 use knotpath_profiles::{Profile, State, Trajectory};
 
-use crate::columns::{Columns, finite_at, sample};
+use crate::columns::{Columns, finite_at};
 use crate::error::TimingError;
 use crate::options::SpeedLimit;
 
@@ -73,7 +73,7 @@ impl GridPath {
         s.sort_by(f64::total_cmp);
         s.dedup_by(|b, a| *b - *a < gap);
         let points = s.len();
-        let (columns, non_finite) = sample(path, (start, span), &s);
+        let (columns, non_finite) = Columns::sample(path, (start, span), &s);
         let mut speed_rates = Vec::with_capacity(points * speed_limits.len());
         for (k, &si) in s.iter().enumerate() {
             let tau = time_at(start, span, si);

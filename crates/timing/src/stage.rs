@@ -10,8 +10,9 @@
 //! [max ℓₚ(x), min r_q(x)].
 //!
 //! Every constraint here is a band, lo ≤ α·u + β·x ≤ hi: its two lines share the slope
-//! −β/α ([`Band`]). A stage's limit bands do not depend on the next set, so the solver makes
-//! them once for both passes ([`Band::symmetric`]); the next set's band closes the stage.
+//! −β/α ([`Band`]). A limit's band is symmetric, −lim ≤ α·u + β·x ≤ lim, a width and a slope
+//! ([`Limit`]); they do not depend on the next set, so the solver makes them once for both
+//! passes, and the next set's band closes the stage.
 
 use crate::bound::Bound;
 

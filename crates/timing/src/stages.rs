@@ -11,13 +11,10 @@
 use knotpath_profiles::{Profile, State, Trajectory};
 
 use crate::check::{Checked, Excess, Worst, rates_from, speed_rates};
-use crate::columns::finite_at;
+use crate::columns::{CHUNK, sample_chunks};
 use crate::error::TimingError;
 use crate::law::TimeLaw;
-use crate::path::{GridPath, time_at};
-
-/// Inner instants sampled at a time (their states stay in the first-level cache).
-const CHUNK: usize = 256;
+use crate::path::GridPath;
 
 /// The instants at which every stage is checked: `per_stage` evenly spaced values of s on
 /// each stage, both ends included, and the speed limits' rates there, evaluated once for all
@@ -89,84 +86,16 @@ impl StageSamples {
         path: &Trajectory<P>,
         grid: &GridPath,
     ) -> Option<TimingError> {
-        let mut first: Option<(usize, usize)> = None;
-        for_inner(path, grid, &self.inner, |joint, from, chunk| {
-            if let Some(k) = chunk.non_finite {
-                let at = from + k;
-                if first.is_none_or(|(n, _)| at < n) {
-                    first = Some((at, joint));
-                }
-            }
-        });
-        first.map(|(n, joint)| TimingError::NonFinitePath {
+        let first = sample_chunks(path, (grid.start, grid.span), &self.inner, |_, _, _| {});
+        first.map(|(n, joint)| self.non_finite_at(grid, n, joint))
+    }
+
+    /// The error for joint `joint` not finite at inner instant n.
+    fn non_finite_at(&self, grid: &GridPath, n: usize, joint: usize) -> TimingError {
+        TimingError::NonFinitePath {
             joint,
             s: self.inner[n],
             time: grid.time_at(self.inner[n]),
-        })
-    }
-}
-
-/// One chunk of a joint's inner instants: q′, q″, q‴ there and the first that is not finite
-/// (q included).
-struct Chunk {
-    d1: [f64; CHUNK],
-    d2: [f64; CHUNK],
-    d3: [f64; CHUNK],
-    len: usize,
-    non_finite: Option<usize>,
-}
-
-/// Samples every joint at the path parameters `s`, [`CHUNK`] at a time, handing
-/// `each(joint, first instant, chunk)` the derivatives with respect to s.
-fn for_inner<P: Profile>(
-    path: &Trajectory<P>,
-    grid: &GridPath,
-    s: &[f64],
-    mut each: impl FnMut(usize, usize, &Chunk),
-) {
-    let (l1, l2) = (grid.span, grid.span * grid.span);
-    let l3 = l2 * grid.span;
-    let mut taus = [0.0; CHUNK];
-    let mut states = [State::default(); CHUNK];
-    let mut chunk = Chunk {
-        d1: [0.0; CHUNK],
-        d2: [0.0; CHUNK],
-        d3: [0.0; CHUNK],
-        len: 0,
-        non_finite: None,
-    };
-    for (joint, profile) in path.iter().enumerate() {
-        for (c, part) in s.chunks(CHUNK).enumerate() {
-            let len = part.len();
-            for (tau, &s) in taus.iter_mut().zip(part) {
-                *tau = time_at(grid.start, grid.span, s);
-            }
-            profile.sample_states(&taus[..len], &mut states[..len]);
-            // 0·x is ±0 for a finite x and NaN otherwise: sums of them, lane by lane, say
-            // whether every value is finite.
-            let mut finite = [0.0_f64; 4];
-            let slots = chunk.d1.iter_mut().zip(&mut chunk.d2).zip(&mut chunk.d3);
-            for (((d1, d2), d3), q) in slots.zip(&states[..len]) {
-                (*d1, *d2, *d3) = (q.velocity * l1, q.acceleration * l2, q.jerk * l3);
-                for (lane, x) in finite.iter_mut().zip([q.position, *d1, *d2, *d3]) {
-                    *lane += 0.0 * x;
-                }
-            }
-            chunk.len = len;
-            chunk.non_finite = (finite != [0.0; 4])
-                .then(|| {
-                    (0..len).find(|&k| {
-                        let q = State {
-                            position: states[k].position,
-                            velocity: chunk.d1[k],
-                            acceleration: chunk.d2[k],
-                            jerk: chunk.d3[k],
-                        };
-                        finite_at(&[q], 0.0, 0.0).is_err()
-                    })
-                })
-                .flatten();
-            each(joint, c * CHUNK, &chunk);
         }
     }
 }
@@ -331,11 +260,11 @@ fn instant_ratios<P: Profile>(
         Vec::with_capacity(stages),
     );
     let mut inner_u = Vec::with_capacity(samples.inner.len());
-    for i in 0..stages {
+    for (i, &u) in u.iter().enumerate() {
         first.push(speed_at(grid, law, i, grid.s[i]));
         for k in 1..per_stage - 1 {
             inner.push(speed_at(grid, law, i, samples.s(grid, i, k)));
-            inner_u.push(u[i]);
+            inner_u.push(u);
         }
         last.push(speed_at(grid, law, i, grid.s[i + 1]));
     }
@@ -356,25 +285,19 @@ fn instant_ratios<P: Profile>(
             *peak = peak.max(joint_ratios(path, motion, inverse(j), &mut out[part], 0));
         }
     }
-    let mut non_finite: Option<(usize, usize)> = None;
-    for_inner(path, grid, &samples.inner, |j, from, chunk| {
-        if let Some(k) = chunk.non_finite {
-            if non_finite.is_none_or(|(n, _)| from + k < n) {
-                non_finite = Some((from + k, j));
-            }
-            return;
+    let span = (grid.start, grid.span);
+    let non_finite = sample_chunks(path, span, &samples.inner, |j, from, chunk| {
+        if chunk.non_finite.is_none() {
+            let motion = [
+                &inner[from..from + chunk.len],
+                &inner_u[from..from + chunk.len],
+            ];
+            let peak = joint_ratios(chunk.derivatives(), motion, inverse(j), &mut out[1], from);
+            jerk[j] = jerk[j].max(peak);
         }
-        let len = chunk.len;
-        let here = [&chunk.d1[..len], &chunk.d2[..len], &chunk.d3[..len]];
-        let motion = [&inner[from..from + len], &inner_u[from..from + len]];
-        jerk[j] = jerk[j].max(joint_ratios(here, motion, inverse(j), &mut out[1], from));
     });
     if let Some((n, joint)) = non_finite {
-        return Err(TimingError::NonFinitePath {
-            joint,
-            s: samples.inner[n],
-            time: grid.time_at(samples.inner[n]),
-        });
+        return Err(samples.non_finite_at(grid, n, joint));
     }
     let count = limits.speeds.len();
     for (index, limit) in limits.speeds.iter().enumerate() {
