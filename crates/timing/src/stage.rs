@@ -10,8 +10,9 @@
 //! [max ℓₚ(x), min r_q(x)].
 //!
 //! Every constraint here is a band, lo ≤ α·u + β·x ≤ hi: its two lines share the slope
-//! −β/α ([`Band`]). A stage's limit bands do not depend on the next set, so the solver makes
-//! them once for both passes ([`Band::symmetric`]); the next set's band closes the stage.
+//! −β/α ([`Band`]). A limit's band is symmetric, −lim ≤ α·u + β·x ≤ lim, a width and a slope
+//! ([`Limit`]); they do not depend on the next set, so the solver makes them once for both
+//! passes, and the next set's band closes the stage.
 
 use crate::bound::Bound;
 
@@ -26,8 +27,7 @@ pub(crate) enum Tag {
 }
 
 /// The two lines of a constraint lo ≤ α·u + β·x ≤ hi with α ≠ 0: u ≥ `lower` + `slope`·x and
-/// u ≤ `upper` + `slope`·x. A constraint with α = 0 bounds x alone and is [`Band::NONE`]
-/// here, its bound on x kept apart.
+/// u ≤ `upper` + `slope`·x (the next set's).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Band {
     pub lower: f64,
@@ -36,13 +36,6 @@ pub(crate) struct Band {
 }
 
 impl Band {
-    /// No constraint on u (its slope NaN): never an active line, nor counted as one.
-    pub const NONE: Self = Self {
-        lower: f64::NEG_INFINITY,
-        upper: f64::INFINITY,
-        slope: f64::NAN,
-    };
-
     /// lo ≤ α·u + β·x ≤ hi, α ≠ 0.
     #[inline]
     pub fn new(alpha: f64, beta: f64, lo: f64, hi: f64) -> Self {
@@ -53,16 +46,41 @@ impl Band {
             slope: -beta / alpha,
         }
     }
+}
 
-    /// −lim ≤ α·u + β·x ≤ lim, α ≠ 0: [`Band::new`] with one division fewer (the offsets
-    /// are ∓lim/|α| exactly, division being symmetric in sign).
+/// A limit's band, −lim ≤ α·u + β·x ≤ lim with α ≠ 0: u within `width` of `slope`·x. The
+/// offsets of its lines are ∓lim/|α| exactly ([`Band::new`]'s, division being symmetric in
+/// sign). A constraint with α = 0 bounds x alone and is [`Limit::NONE`] here, its bound on x
+/// kept apart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Limit {
+    pub width: f64,
+    pub slope: f64,
+}
+
+impl Limit {
+    /// No constraint on u (its slope NaN): never an active line, nor counted as one.
+    pub const NONE: Self = Self {
+        width: f64::INFINITY,
+        slope: f64::NAN,
+    };
+
+    /// −lim ≤ α·u + β·x ≤ lim, α ≠ 0.
     #[inline]
-    pub fn symmetric(alpha: f64, beta: f64, lim: f64) -> Self {
-        let w = lim / alpha.abs();
+    pub fn new(alpha: f64, beta: f64, lim: f64) -> Self {
         Self {
-            lower: -w,
-            upper: w,
+            width: lim / alpha.abs(),
             slope: -beta / alpha,
+        }
+    }
+
+    /// As a [`Band`].
+    #[inline]
+    fn band(self) -> Band {
+        Band {
+            lower: -self.width,
+            upper: self.width,
+            slope: self.slope,
         }
     }
 
@@ -104,19 +122,11 @@ fn larger(a: f64, b: f64) -> f64 {
     if b > a || a.is_nan() { b } else { a }
 }
 
-/// One line of a stage, resolved: u ≥ c + d·x or u ≤ c + d·x, and what it stands for.
-#[derive(Debug, Clone, Copy)]
-struct Line {
-    c: f64,
-    d: f64,
-    tag: Tag,
-}
-
 /// The constraints of one stage: its limit bands (`limits[k]` standing for `tags[k]`), the
 /// next set's band and the bounds on x alone.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Stage<'a> {
-    pub limits: &'a [Band],
+    pub limits: &'a [Limit],
     pub tags: &'a [Tag],
     /// x + 2Δu inside the next set.
     pub next: Band,
@@ -167,85 +177,92 @@ impl Stage<'_> {
         })
     }
 
-    /// Band k in order, the next set's last, and what it stands for.
+    /// Band k in order, the next set's last.
     #[inline]
-    fn band(&self, k: usize) -> (&Band, Tag) {
-        match self.limits.get(k) {
-            Some(band) => (band, self.tags[k]),
-            None => (&self.next, Tag::Next),
+    fn band(&self, k: usize) -> Band {
+        self.limits.get(k).map_or(self.next, |limit| limit.band())
+    }
+
+    /// What band k stands for.
+    #[inline]
+    fn tag(&self, k: usize) -> Tag {
+        self.tags.get(k).copied().unwrap_or(Tag::Next)
+    }
+
+    /// The limit of the pair of bands (p, q), where one of them is a limit: the other may be
+    /// the next set.
+    #[inline]
+    fn pair_tag(&self, (p, q): (usize, usize)) -> Tag {
+        match self.tag(p) {
+            Tag::Next => self.tag(q),
+            limit => limit,
         }
     }
 
-    /// The active lower and upper lines at x (the first of equals) and g(x); `None` when no
-    /// line is active (x not finite).
+    /// The bands of the active lower and upper lines at x (the first of equals) and g(x);
+    /// `None` when no line is active (x not finite).
     #[inline]
-    fn active(&self, x: f64) -> Option<(Line, Line, f64)> {
+    fn active(&self, x: f64) -> Option<(usize, usize, f64)> {
         let (mut lower, mut lo) = (usize::MAX, f64::NEG_INFINITY);
         let (mut upper, mut hi) = (usize::MAX, f64::INFINITY);
-        let mut keep = |k: usize, band: &Band| {
-            let dx = band.slope * x;
-            let (v, w) = (band.lower + dx, band.upper + dx);
+        for (k, limit) in self.limits.iter().enumerate() {
+            let dx = limit.slope * x;
+            // −w + dx, exactly.
+            let (v, w) = (dx - limit.width, limit.width + dx);
             if v > lo {
                 (lo, lower) = (v, k);
             }
             if w < hi {
                 (hi, upper) = (w, k);
             }
-        };
-        for (k, band) in self.limits.iter().enumerate() {
-            keep(k, band);
         }
-        keep(self.limits.len(), &self.next);
-        if lower == usize::MAX || upper == usize::MAX {
-            return None;
+        let dx = self.next.slope * x;
+        let (v, w) = (self.next.lower + dx, self.next.upper + dx);
+        if v > lo {
+            (lo, lower) = (v, self.limits.len());
         }
-        let ((p, p_tag), (q, q_tag)) = (self.band(lower), self.band(upper));
-        Some((
-            Line {
-                c: p.lower,
-                d: p.slope,
-                tag: p_tag,
-            },
-            Line {
-                c: q.upper,
-                d: q.slope,
-                tag: q_tag,
-            },
-            lo - hi,
-        ))
+        if w < hi {
+            (hi, upper) = (w, self.limits.len());
+        }
+        (lower != usize::MAX && upper != usize::MAX).then_some((lower, upper, lo - hi))
     }
 
     /// From `x` (the range's top when `down`, its bottom otherwise) to the nearest x where
-    /// g ≤ 0 in at most `steps` steps, and what bounds it there.
-    fn walk(&self, mut x: f64, mut tag: Tag, down: bool, steps: usize) -> Result<(f64, Tag), Tag> {
+    /// g ≤ 0 in at most `steps` steps, and what bounds it there (`tag` where it does not
+    /// move).
+    fn walk(&self, mut x: f64, tag: Tag, down: bool, steps: usize) -> Result<(f64, Tag), Tag> {
+        let mut pair = None;
+        let at = |x: f64, pair: Option<(usize, usize)>| (x, pair.map_or(tag, |p| self.pair_tag(p)));
         for _ in 0..=steps {
-            let Some((p, q, g)) = self.active(x) else {
-                return Ok((x, tag));
+            let Some((k_p, k_q, g)) = self.active(x) else {
+                return Ok(at(x, pair));
             };
+            let (p, q) = (self.band(k_p), self.band(k_q));
+            let (p_c, q_c) = (p.lower, q.upper);
             let scale = larger(
-                larger(p.c.abs(), q.c.abs()),
-                larger((p.d * x).abs(), (q.d * x).abs()),
+                larger(p_c.abs(), q_c.abs()),
+                larger((p.slope * x).abs(), (q.slope * x).abs()),
             );
             if g <= COLLAPSE * scale {
-                return Ok((x, tag));
+                return Ok(at(x, pair));
             }
             // g rises with slope dₚ − f_q along the pair; it must fall towards the root.
-            let slope = p.d - q.d;
+            let slope = p.slope - q.slope;
             if (down && slope <= 0.0) || (!down && slope >= 0.0) {
-                return Err(pair_tag(p.tag, q.tag));
+                return Err(self.pair_tag((k_p, k_q)));
             }
-            let next = (q.c - p.c) / slope;
+            let next = (q_c - p_c) / slope;
             if (down && next >= x) || (!down && next <= x) {
                 // Rounding: no progress is possible.
-                return Ok((x, tag));
+                return Ok(at(x, pair));
             }
             x = next;
-            tag = pair_tag(p.tag, q.tag);
+            pair = Some((k_p, k_q));
             if (down && x < self.x_lo.0) || (!down && x > self.x_hi.0) {
-                return Err(tag);
+                return Err(self.pair_tag((k_p, k_q)));
             }
         }
-        Ok((x, tag))
+        Ok(at(x, pair))
     }
 
     /// The largest u at `x` and the constraint that names it.
@@ -255,21 +272,17 @@ impl Stage<'_> {
     /// one point (braking into the end at the acceleration limit is that limit's doing).
     pub fn largest_u(&self, x: f64) -> (f64, Tag) {
         let (mut hi, mut upper) = (f64::INFINITY, usize::MAX);
-        let mut keep = |k: usize, band: &Band| {
+        let mut keep = |k: usize, band: Band| {
             let u = band.upper + band.slope * x;
             if u < hi {
                 (hi, upper) = (u, k);
             }
         };
-        for (k, band) in self.limits.iter().enumerate() {
-            keep(k, band);
+        for (k, limit) in self.limits.iter().enumerate() {
+            keep(k, limit.band());
         }
-        keep(self.limits.len(), &self.next);
-        let hi_tag = if upper == usize::MAX {
-            Tag::Next
-        } else {
-            self.band(upper).1
-        };
+        keep(self.limits.len(), self.next);
+        let hi_tag = self.tag(upper);
         if hi_tag != Tag::Next {
             return (hi, hi_tag);
         }
@@ -278,8 +291,9 @@ impl Stage<'_> {
             self.limits
                 .iter()
                 .zip(self.tags)
-                .find(|(band, tag)| {
-                    **tag != Tag::Next && (side(band) + band.slope * x - hi).abs() <= near
+                .find(|(limit, tag)| {
+                    let band = limit.band();
+                    **tag != Tag::Next && (side(&band) + band.slope * x - hi).abs() <= near
                 })
                 .map(|(_, &tag)| tag)
         };
@@ -294,17 +308,10 @@ impl Stage<'_> {
     pub fn least_u(&self, x: f64) -> f64 {
         self.limits
             .iter()
-            .chain(std::slice::from_ref(&self.next))
+            .map(|l| l.band())
+            .chain([self.next])
             .map(|b| b.lower + b.slope * x)
             .fold(f64::NEG_INFINITY, f64::max)
-    }
-}
-
-/// The limit of a pair, where one of them is a limit: the other may be the next stage.
-fn pair_tag(p: Tag, q: Tag) -> Tag {
-    match (p, q) {
-        (Tag::Limit(_), _) => p,
-        (Tag::Next, _) => q,
     }
 }
 
@@ -333,10 +340,7 @@ mod tests {
     #[test]
     fn the_feasible_speeds_match_a_brute_force_search() {
         // Two joints' acceleration limits and a next-stage set, hand-made.
-        let limits = [
-            Band::symmetric(0.8, 1.5, 2.0),
-            Band::symmetric(-0.3, -0.7, 1.0),
-        ];
+        let limits = [Limit::new(0.8, 1.5, 2.0), Limit::new(-0.3, -0.7, 1.0)];
         let stage = Stage {
             limits: &limits,
             tags: &[ACC0, ACC1],
@@ -353,7 +357,7 @@ mod tests {
 
     #[test]
     fn crossing_limits_leave_no_speed() {
-        let limits = [Band::symmetric(1.0, 1.0, 1.0)];
+        let limits = [Limit::new(1.0, 1.0, 1.0)];
         // x + 2Δu must reach 5 with Δ = 0.01: u ≥ (5 − x)/0.02 while u ≤ 1 − x.
         let stage = Stage {
             limits: &limits,
@@ -371,11 +375,11 @@ mod tests {
     }
 
     #[test]
-    fn a_band_is_its_constraint() {
+    fn a_limit_is_its_band() {
         // −2 ≤ −0.5u + 3x ≤ 2: u between (3x − 2)/0.5 and (3x + 2)/0.5.
-        let band = Band::symmetric(-0.5, 3.0, 2.0);
-        assert_eq!(band, Band::new(-0.5, 3.0, -2.0, 2.0));
-        assert_eq!((band.lower, band.upper, band.slope), (-4.0, 4.0, 6.0));
-        assert!(!Band::NONE.is_line());
+        let limit = Limit::new(-0.5, 3.0, 2.0);
+        assert_eq!(limit.band(), Band::new(-0.5, 3.0, -2.0, 2.0));
+        assert_eq!((limit.width, limit.slope), (4.0, 6.0));
+        assert!(!Limit::NONE.is_line());
     }
 }
