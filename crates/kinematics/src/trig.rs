@@ -148,7 +148,7 @@ const PIO2_LO_ATAN: f64 = 6.123_233_995_736_766_035_87e-17;
 /// π − PI, the low part of π.
 const PI_LO: f64 = 1.224_646_799_147_353_207_2e-16;
 
-/// The four-quadrant arctangent of every y[i]/x[i], as `y[i].atan2(x[i])` (within 1.5 ulps;
+/// The four-quadrant arctangent of every `y[i] / x[i]`, as `y[i].atan2(x[i])` (within 1.5 ulps;
 /// the library's value for 0/0, ∞/∞ and NaN).
 #[inline(always)]
 pub fn atan2_array<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
